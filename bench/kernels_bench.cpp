@@ -4,13 +4,18 @@
 // stages of run.json's stage_seconds, p_*: their parts, such as the PPE's assembly, preconditioner and CG).
 // Run: build/bench/mpsv_bench [--benchmark_filter=...]; OMP_DYNAMIC=false OMP_NUM_THREADS=1 or 2 for the thread
 // speed-up; bench/step_scaling.sh fits the scaling exponent and the speed-up from BM_Step.
+// MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner=amg).
+// BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "mps/amg.hpp"
+#include "mps/ic0.hpp"
 #include "mps/neighbours.hpp"
 #include "mps/operators.hpp"
 #include "mps/ppe.hpp"
@@ -26,7 +31,16 @@ mps::Simulation& damBreak(int n) {
   auto& sim = cache[n];
   if (!sim) {
     const auto file = std::filesystem::path(MPSV_SOURCE_DIR) / "scenes" / "dam_break.toml";
-    const Scene scene = loadScene(file, {parseOverride("mps.l0=" + std::to_string(0.146 / n))});
+    std::vector<Override> overrides{parseOverride("mps.l0=" + std::to_string(0.146 / n))};
+    if (const char* set = std::getenv("MPSV_BENCH_SET")) {
+      std::string all = set;
+      for (std::size_t from = 0; from < all.size();) {
+        const std::size_t to = std::min(all.find(';', from), all.size());
+        if (to > from) overrides.push_back(parseOverride(all.substr(from, to - from)));
+        from = to + 1;
+      }
+    }
+    const Scene scene = loadScene(file, overrides);
     sim = std::make_unique<mps::Simulation>(scene);
     for (int k = 0; k < 20; ++k) sim->step(1.0);
   }
@@ -123,9 +137,12 @@ struct PpeFixture {
     b.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) b[i] = 0.2 * 1000.0 * (p.n[i] - k.n0) / (k.n0 * dt * dt);
   }
-  mps::PpeResult solve(const mps::Simulation& sim, mps::PressurePoisson& ppe) {
+  mps::PpeResult solve(const mps::Simulation& sim, mps::PressurePoisson& ppe,
+                       mps::Preconditioner* preconditioner = nullptr) {
     std::fill(p.p.begin(), p.p.end(), 0.0);
-    return ppe.solve(p, nl, sim.kernel(), dt, b, mps::PpeSettings{});
+    mps::PpeSettings settings;
+    settings.preconditioner = preconditioner;
+    return ppe.solve(p, nl, sim.kernel(), dt, b, settings);
   }
 };
 
@@ -148,9 +165,12 @@ void BM_PpeSolve(benchmark::State& state) {
   PpeFixture f(sim);
   mps::PressurePoisson ppe;
   mps::PpeResult r;
+  std::unique_ptr<mps::Preconditioner> m;
+  if (state.range(1) == 0) m = std::make_unique<mps::ZeroFillIncompleteCholesky>(2);
+  else m = std::make_unique<mps::SmoothedAggregationAmg>();
   double ic = 0.0, cg = 0.0;
   for (auto _ : state) {
-    r = f.solve(sim, ppe);
+    r = f.solve(sim, ppe, m.get());
     state.SetIterationTime(r.preconditioner_seconds + r.cg_seconds);
     ic += r.preconditioner_seconds;
     cg += r.cg_seconds;
@@ -158,7 +178,7 @@ void BM_PpeSolve(benchmark::State& state) {
   countParticles(state, sim);
   state.counters["unknowns"] = r.unknowns;
   state.counters["iterations"] = r.iterations;
-  state.counters["ic_share"] = ic / (ic + cg);
+  state.counters["setup_share"] = ic / (ic + cg);
 }
 
 // One whole step; counters: per-stage seconds per step (the same StageTimes that run.json reports).
@@ -199,5 +219,8 @@ BENCHMARK(BM_NumberDensity)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Laplacian)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PpeAssembly)->Apply(resolutions)->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK(BM_PpeSolve)->Apply(resolutions)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK(BM_PpeSolve)
+    ->ArgsProduct({{13, 59, 212}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK(BM_Step)->Apply(resolutions)->Unit(benchmark::kMillisecond)->Iterations(20);

@@ -1,5 +1,7 @@
 #include "mps/ic0.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace mpsv::mps {
@@ -91,6 +93,10 @@ void ZeroFillIncompleteCholesky::apply(Eigen::VectorXd& z) const {
       for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) z[col_[p]] -= value_[p] * zi;
     }
   }
+}
+
+std::string ZeroFillIncompleteCholesky::describe() const {
+  return fmt::format("zero-fill incomplete Cholesky ({} diagonal block{})", blocks_, blocks_ == 1 ? "" : "s");
 }
 
 }  // namespace mpsv::mps

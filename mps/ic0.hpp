@@ -11,11 +11,23 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mps/preconditioner.hpp"
+
 namespace mpsv::mps {
 
-class ZeroFillIncompleteCholesky {
+class ZeroFillIncompleteCholesky : public Preconditioner {
  public:
   explicit ZeroFillIncompleteCholesky(int blocks = 1) : blocks_(blocks < 1 ? 1 : blocks) {}
+
+  void setup(const Eigen::SparseMatrix<double>& a) override {
+    factorise(a.rows(), a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr());
+  }
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
+    z = r;
+    apply(z);
+  }
+  std::string describe() const override;
+  nlohmann::json summary() const override { return {{"blocks", blocks_}, {"shifts", shifts_}}; }
 
   // `outer`/`inner`/`values`: a symmetric matrix in compressed form with both triangles stored and sorted
   // indices (the CSR and CSC forms coincide); its lower triangle is factorised.
@@ -23,7 +35,7 @@ class ZeroFillIncompleteCholesky {
   // z = (L L^T)^-1 z
   void apply(Eigen::VectorXd& z) const;
 
-  bool ok() const { return ok_; }
+  bool ok() const override { return ok_; }
   Eigen::Index rows() const { return n_; }
   int shifts() const { return shifts_; }
   int blocks() const { return blocks_; }

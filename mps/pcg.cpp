@@ -40,7 +40,7 @@ void multiply(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x, Ei
 
 }  // namespace
 
-CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const ZeroFillIncompleteCholesky& m,
+CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const Preconditioner& m,
                                          const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                          int max_iterations) {
   CgResult result;
@@ -63,8 +63,7 @@ CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, c
     result.converged = true;
     return result;
   }
-  z = r;
-  m.apply(z);
+  m.apply(r, z);
   p = z;
   double rz = dot(r, z, partial);
   int it = 0;
@@ -79,8 +78,7 @@ CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, c
     ++it;
     r_norm2 = dot(r, r, partial);
     if (!std::isfinite(r_norm2) || r_norm2 <= threshold2) break;
-    z = r;
-    m.apply(z);
+    m.apply(r, z);
     const double rz_new = dot(r, z, partial);
     const double beta = rz_new / rz;
     rz = rz_new;

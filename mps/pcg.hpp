@@ -1,4 +1,4 @@
-// Preconditioned conjugate gradients for the PPE (the CG of ICCG), parallel with OpenMP and deterministic:
+// Preconditioned conjugate gradients for the PPE (the CG of ICCG, or of AMG-CG), parallel with OpenMP and deterministic:
 // every reduction is summed over fixed chunks in a fixed order, so the iterates do not depend on the number of
 // threads (a resumed or re-run case repeats bit for bit). Stops at |b - A x| <= tolerance |b|, the criterion of
 // Eigen::ConjugateGradient.
@@ -6,7 +6,7 @@
 
 #include <Eigen/Sparse>
 
-#include "mps/ic0.hpp"
+#include "mps/preconditioner.hpp"
 
 namespace mpsv::mps {
 
@@ -17,7 +17,7 @@ struct CgResult {
 };
 
 // `a` symmetric, compressed, both triangles stored. `x` holds the initial guess and receives the solution.
-CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const ZeroFillIncompleteCholesky& m,
+CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const Preconditioner& m,
                                          const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                          int max_iterations);
 

@@ -84,16 +84,16 @@ PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const Ke
   result.assemble_seconds = seconds(t0, t1);
   result.unknowns = static_cast<int>(particle_of_.size());
   if (result.unknowns > 0) {
-    preconditioner_ = ZeroFillIncompleteCholesky(s.preconditioner_blocks);
-    preconditioner_.factorise(matrix_.rows(), matrix_.outerIndexPtr(), matrix_.innerIndexPtr(), matrix_.valuePtr());
+    Preconditioner& preconditioner = s.preconditioner ? *s.preconditioner : default_preconditioner_;
+    preconditioner.setup(matrix_);
     const auto t2 = Clock::now();
     const CgResult cg =
-        preconditionedConjugateGradient(matrix_, preconditioner_, rhs_, solution_, s.tolerance, s.max_iterations);
+        preconditionedConjugateGradient(matrix_, preconditioner, rhs_, solution_, s.tolerance, s.max_iterations);
     result.preconditioner_seconds = seconds(t1, t2);
     result.cg_seconds = seconds(t2, Clock::now());
     result.iterations = cg.iterations;
     result.residual = cg.residual;
-    result.converged = cg.converged && preconditioner_.ok();
+    result.converged = cg.converged && preconditioner.ok();
   }
   for (std::size_t i = 0; i < p.size(); ++i) p.p[i] = unknown_of_[i] >= 0 ? solution_[unknown_of_[i]] : 0.0;
   return result;

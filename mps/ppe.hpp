@@ -6,8 +6,9 @@
 // with c_ij = (2d / (lambda n0_lap)) w(r_ij, re_lap) * 2 rho_ref / (rho_i + rho_j) (the harmonic density of the
 // pair) when the settings carry a per-particle density, and c_ij = (2d / (lambda n0_lap)) w(r_ij, re_lap) (the
 // standard MPS matrix) for a single fluid. Unknowns: fluid and wall particles that are
-// not on the free surface; surface particles are Dirichlet p = 0. Solved by ICCG (mps/pcg.hpp with the zero-fill
-// incomplete Cholesky of mps/ic0.hpp), warm-started from the last pressure.
+// not on the free surface; surface particles are Dirichlet p = 0. Solved by preconditioned CG (mps/pcg.hpp) with
+// the scene's preconditioner (ICCG's zero-fill incomplete Cholesky, mps/ic0.hpp, or AMG, mps/amg.hpp),
+// warm-started from the last pressure.
 #pragma once
 
 #include <Eigen/Sparse>
@@ -32,8 +33,9 @@ struct PpeSettings {
   // The Laplacian pair coefficient ([mps] laplacian, mps/laplacian_model.hpp). Null: the standard
   // (2d/(lambda n0)) w of the kernel set.
   const LaplacianModel* laplacian = nullptr;
-  // Diagonal blocks of the incomplete Cholesky ([mps] ic_blocks; 1 = the classic ICCG).
-  int preconditioner_blocks = 2;
+  // The CG preconditioner ([mps] preconditioner, mps/preconditioner.hpp), rebuilt for every solve. Null: the
+  // solver's own zero-fill incomplete Cholesky with 2 blocks (the classic ICCG up to the block cut).
+  Preconditioner* preconditioner = nullptr;
 };
 
 struct PpeResult {
@@ -42,7 +44,7 @@ struct PpeResult {
   double residual = 0.0;  // |b - A p| / |b|
   bool converged = true;
   double assemble_seconds = 0.0;
-  double preconditioner_seconds = 0.0;  // incomplete Cholesky factorisation
+  double preconditioner_seconds = 0.0;  // preconditioner setup (factorisation or multigrid hierarchy)
   double cg_seconds = 0.0;
 };
 
@@ -66,7 +68,7 @@ class PressurePoisson {
   std::vector<int> particle_of_;
   Eigen::SparseMatrix<double> matrix_;
   Eigen::VectorXd rhs_, solution_;
-  ZeroFillIncompleteCholesky preconditioner_;
+  ZeroFillIncompleteCholesky default_preconditioner_{2};
 };
 
 }  // namespace mpsv::mps

@@ -511,6 +511,7 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
     m.cg_tolerance = r.number("cg_tolerance", "a relative residual in (0, 1e-2]", 0.0, 1e-2, true, m.cg_tolerance);
     m.cg_max_iterations =
         static_cast<int>(r.integer("cg_max_iterations", "an iteration cap in [1, 100000]", 1, 100000, m.cg_max_iterations));
+    m.preconditioner = r.text("preconditioner", "a PPE preconditioner name such as \"ic0\" or \"amg\"", m.preconditioner);
     m.ic_blocks = static_cast<int>(r.integer("ic_blocks", "a block count in [1, 256]", 1, 256, m.ic_blocks));
     m.max_speed_factor = r.number("max_speed_factor", "a factor > 0 on the free-fall speed sqrt(2 |g| H_domain)",
                                   0.0, 1e3, true, m.max_speed_factor);

@@ -72,6 +72,8 @@ struct MpsNumerics {
   double restitution = 0.2;          // coefficient of restitution of the collision model
   double cg_tolerance = 1e-8;        // relative residual of the ICCG solve
   int cg_max_iterations = 2000;
+  std::string preconditioner = "amg";  // CG preconditioner: "ic0" (zero-fill incomplete Cholesky, the ICCG of the
+                                       // source study), "amg" (smoothed-aggregation multigrid)
   int ic_blocks = 2;                 // diagonal blocks of the IC preconditioner (1 = classic ICCG; threads share blocks)
   int wall_layers = 4;               // total wall layers (pressure-carrying + dummy) behind each wall
   // Divergence check: a fluid speed above max_speed_factor * sqrt(2 |g| H), H the domain's height (free fall

@@ -11,6 +11,7 @@
 #include "mps/operators.hpp"
 #include "mps/laplacian_model.hpp"
 #include "mps/ppe.hpp"
+#include "mps/preconditioner.hpp"
 #include "mps/pressure_gradient.hpp"
 #include "mps/pressure_source.hpp"
 
@@ -25,13 +26,15 @@ class Pressure final : public Effect {
         gradient_name_(scene.mps.pressure_gradient),
         gradient_(PressureGradientRegistry::instance().create(scene.mps.pressure_gradient, scene)),
         laplacian_name_(scene.mps.laplacian),
-        laplacian_(LaplacianModelRegistry::instance().create(scene.mps.laplacian, scene)) {
+        laplacian_(LaplacianModelRegistry::instance().create(scene.mps.laplacian, scene)),
+        preconditioner_name_(scene.mps.preconditioner),
+        preconditioner_(PreconditionerRegistry::instance().create(scene.mps.preconditioner, scene)) {
     settings_.laplacian = laplacian_.get();
     settings_.compressibility = scene.mps.compressibility;
     settings_.reference_density = scene.water.density;
     settings_.tolerance = scene.mps.cg_tolerance;
     settings_.max_iterations = scene.mps.cg_max_iterations;
-    settings_.preconditioner_blocks = scene.mps.ic_blocks;
+    settings_.preconditioner = preconditioner_.get();
   }
   Stage stage() const override { return Stage::Projection; }
   std::vector<Stage> requiredStages() const override { return {Stage::Surface}; }
@@ -87,9 +90,10 @@ class Pressure final : public Effect {
 
   std::string describe() const override {
     return fmt::format(
-        "PPE with {} and the {} (compressibility {} 1/Pa), ICCG ({} IC blocks) to relative residual {} (at most {} iterations), "
-        "p < 0 clipped; u' = -(dt/rho) grad p ({})",
-        source_->describe(), laplacian_->describe(), settings_.compressibility, settings_.preconditioner_blocks, settings_.tolerance, settings_.max_iterations, gradient_->describe());
+        "PPE with {} and the {} (compressibility {} 1/Pa), CG preconditioned by the {} to relative residual {} (at "
+        "most {} iterations), p < 0 clipped; u' = -(dt/rho) grad p ({})",
+        source_->describe(), laplacian_->describe(), settings_.compressibility, preconditioner_->describe(),
+        settings_.tolerance, settings_.max_iterations, gradient_->describe());
   }
   nlohmann::json settings() const override {
     return {{"source", source_name_},
@@ -99,8 +103,10 @@ class Pressure final : public Effect {
             {"laplacian", laplacian_name_},
             {"laplacian_model", laplacian_->describe()},
             {"compressibility", settings_.compressibility},
-            {"solver", "ICCG (deterministic parallel CG + zero-fill incomplete Cholesky)"},
-            {"ic_blocks", settings_.preconditioner_blocks},
+            {"solver", "deterministic parallel preconditioned CG"},
+            {"preconditioner", preconditioner_name_},
+            {"preconditioner_model", preconditioner_->describe()},
+            {"preconditioner_last_setup", preconditioner_->summary()},
             {"tolerance", settings_.tolerance},
             {"max_iterations", settings_.max_iterations}};
   }
@@ -112,6 +118,8 @@ class Pressure final : public Effect {
   std::unique_ptr<PressureGradient> gradient_;
   std::string laplacian_name_;
   std::unique_ptr<LaplacianModel> laplacian_;
+  std::string preconditioner_name_;
+  std::unique_ptr<Preconditioner> preconditioner_;
   std::vector<double> b_;
   PpeSettings settings_;
   PressurePoisson ppe_;
@@ -120,5 +128,5 @@ class Pressure final : public Effect {
 };
 
 }  // namespace
-MPSV_REGISTER_EFFECT(Pressure, "pressure", "semi-implicit pressure projection (PND source, ICCG)");
+MPSV_REGISTER_EFFECT(Pressure, "pressure", "semi-implicit pressure projection (scene source term, preconditioned CG)");
 }  // namespace mpsv::mps

@@ -139,14 +139,16 @@ TEST(ZeroFillIncompleteCholesky, TwoBlocksAreExactWhenTheHalvesDoNotCouple) {
 
 TEST(PressurePoisson, SolveIsTheSameBitForBitWithOneOrTwoThreads) {
   Block b1, b2;
-  PpeSettings s;
-  s.preconditioner_blocks = 2;
+  ZeroFillIncompleteCholesky ic1(2), ic2(2);
+  PpeSettings s1, s2;
+  s1.preconditioner = &ic1;
+  s2.preconditioner = &ic2;
   PressurePoisson ppe1, ppe2;
   omp_set_dynamic(0);
   omp_set_num_threads(1);
-  const PpeResult r1 = ppe1.solve(b1.p, b1.nl, b1.k, 1e-4, b1.source, s);
+  const PpeResult r1 = ppe1.solve(b1.p, b1.nl, b1.k, 1e-4, b1.source, s1);
   omp_set_num_threads(2);
-  const PpeResult r2 = ppe2.solve(b2.p, b2.nl, b2.k, 1e-4, b2.source, s);
+  const PpeResult r2 = ppe2.solve(b2.p, b2.nl, b2.k, 1e-4, b2.source, s2);
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_TRUE(r1.converged && r2.converged);
   EXPECT_EQ(r1.iterations, r2.iterations);

@@ -1,0 +1,360 @@
+#include "mps/amg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpsv::mps {
+namespace {
+
+// y = M x, one row per iteration: parallel and, row by row, in a fixed order.
+void multiply(const CsrMatrix& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int* outer = m.outer.data();
+  const int* inner = m.inner.data();
+  const double* value = m.value.data();
+  const long rows = m.rows;
+  y.resize(rows);
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    double s = 0.0;
+    for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
+    y[r] = s;
+  }
+}
+
+// residual = b - A x
+void residualOf(const CsrMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual) {
+  const int* outer = a.outer.data();
+  const int* inner = a.inner.data();
+  const double* value = a.value.data();
+  const long rows = a.rows;
+  residual.resize(rows);
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    double s = b[r];
+    for (int p = outer[r]; p < outer[r + 1]; ++p) s -= value[p] * x[inner[p]];
+    residual[r] = s;
+  }
+}
+
+CsrMatrix transposeOf(const CsrMatrix& m) {
+  CsrMatrix t;
+  t.rows = m.cols;
+  t.cols = m.rows;
+  t.outer.assign(t.rows + 1, 0);
+  for (int c : m.inner) ++t.outer[c + 1];
+  for (long r = 0; r < t.rows; ++r) t.outer[r + 1] += t.outer[r];
+  t.inner.resize(m.inner.size());
+  t.value.resize(m.value.size());
+  std::vector<int> next(t.outer.begin(), t.outer.end() - 1);
+  for (long r = 0; r < m.rows; ++r)  // rows in order, so every transposed row comes out sorted
+    for (int p = m.outer[r]; p < m.outer[r + 1]; ++p) {
+      const int q = next[m.inner[p]]++;
+      t.inner[q] = static_cast<int>(r);
+      t.value[q] = m.value[p];
+    }
+  return t;
+}
+
+// C = A B (Gustavson: one dense accumulator row per thread), rows in parallel, columns sorted; each row is summed
+// in the same order whatever the thread count.
+CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
+  CsrMatrix c;
+  c.rows = a.rows;
+  c.cols = b.cols;
+  c.outer.assign(c.rows + 1, 0);
+  const long rows = a.rows;
+#pragma omp parallel
+  {
+    std::vector<int> marker(b.cols, -1);
+#pragma omp for schedule(static)
+    for (long r = 0; r < rows; ++r) {
+      int count = 0;
+      for (int p = a.outer[r]; p < a.outer[r + 1]; ++p)
+        for (int q = b.outer[a.inner[p]]; q < b.outer[a.inner[p] + 1]; ++q)
+          if (marker[b.inner[q]] != r) {
+            marker[b.inner[q]] = static_cast<int>(r);
+            ++count;
+          }
+      c.outer[r + 1] = count;
+    }
+  }
+  for (long r = 0; r < rows; ++r) c.outer[r + 1] += c.outer[r];
+  c.inner.resize(c.outer[rows]);
+  c.value.resize(c.outer[rows]);
+#pragma omp parallel
+  {
+    std::vector<int> slot(b.cols, -1);
+    std::vector<std::pair<int, double>> row;
+#pragma omp for schedule(static)
+    for (long r = 0; r < rows; ++r) {
+      row.clear();
+      for (int p = a.outer[r]; p < a.outer[r + 1]; ++p) {
+        const double av = a.value[p];
+        for (int q = b.outer[a.inner[p]]; q < b.outer[a.inner[p] + 1]; ++q) {
+          const int col = b.inner[q];
+          if (slot[col] < 0) {
+            slot[col] = static_cast<int>(row.size());
+            row.emplace_back(col, av * b.value[q]);
+          } else {
+            row[slot[col]].second += av * b.value[q];
+          }
+        }
+      }
+      for (const auto& e : row) slot[e.first] = -1;
+      std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      int out = c.outer[r];
+      for (const auto& [col, v] : row) {
+        c.inner[out] = col;
+        c.value[out++] = v;
+      }
+    }
+  }
+  return c;
+}
+
+Eigen::VectorXd diagonalOf(const CsrMatrix& a) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows);
+  for (long r = 0; r < a.rows; ++r)
+    for (int p = a.outer[r]; p < a.outer[r + 1]; ++p)
+      if (a.inner[p] == r) d[r] = a.value[p];
+  return d;
+}
+
+// max_i sum_j |a_ij| / a_ii: the Gershgorin bound of the spectral radius of D^-1 A (an upper bound, so a Jacobi
+// weight taken from it never makes the smoother diverge).
+double gershgorinBound(const CsrMatrix& a, const Eigen::VectorXd& diag) {
+  double bound = 0.0;
+  for (long r = 0; r < a.rows; ++r) {
+    double s = 0.0;
+    for (int p = a.outer[r]; p < a.outer[r + 1]; ++p) s += std::abs(a.value[p]);
+    bound = std::max(bound, s / diag[r]);
+  }
+  return bound;
+}
+
+// Greedy aggregation over the strong couplings (Vanek, Mandel & Brezina): pass 1 makes an aggregate of every
+// unknown whose strong neighbours are all free, with them; pass 2 attaches what is left to the aggregate of its
+// strongest pass-1 neighbour; pass 3 groups the rest with their free strong neighbours. Unknowns without a
+// strong coupling (rows dominated by their diagonal, next to the free surface) stay out (-1): the smoother
+// alone damps their error. Returns the number of aggregates.
+int aggregate(const CsrMatrix& a, const std::vector<char>& strong, std::vector<int>& aggregate_of) {
+  const long n = a.rows;
+  const int* outer = a.outer.data();
+  const int* inner = a.inner.data();
+  const double* value = a.value.data();
+  aggregate_of.assign(n, -1);
+  std::vector<char> has_strong(n, 0);
+  for (long i = 0; i < n; ++i)
+    for (int p = outer[i]; p < outer[i + 1]; ++p) has_strong[i] |= strong[p];
+  int count = 0;
+  for (long i = 0; i < n; ++i) {
+    if (aggregate_of[i] >= 0 || !has_strong[i]) continue;
+    bool free = true;
+    for (int p = outer[i]; p < outer[i + 1] && free; ++p)
+      if (strong[p] && aggregate_of[inner[p]] >= 0) free = false;
+    if (!free) continue;
+    aggregate_of[i] = count;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      if (strong[p]) aggregate_of[inner[p]] = count;
+    ++count;
+  }
+  const std::vector<int> first_pass = aggregate_of;
+  for (long i = 0; i < n; ++i) {
+    if (aggregate_of[i] >= 0 || !has_strong[i]) continue;
+    double best = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      if (strong[p] && first_pass[inner[p]] >= 0 && std::abs(value[p]) > best) {
+        best = std::abs(value[p]);
+        aggregate_of[i] = first_pass[inner[p]];
+      }
+  }
+  for (long i = 0; i < n; ++i) {
+    if (aggregate_of[i] >= 0 || !has_strong[i]) continue;
+    aggregate_of[i] = count;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      if (strong[p] && aggregate_of[inner[p]] < 0) aggregate_of[inner[p]] = count;
+    ++count;
+  }
+  return count;
+}
+
+// P = (I - omega D_F^-1 A_F) P0 with P0 the aggregation map and A_F the filtered matrix: strong couplings kept,
+// weak ones added to the diagonal, so that A_F has A's row sums and P keeps the constant where P0 has it.
+CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& strong,
+                               const std::vector<int>& aggregate_of, int aggregates, double weight) {
+  const long n = a.rows;
+  const int* outer = a.outer.data();
+  const int* inner = a.inner.data();
+  const double* value = a.value.data();
+  Eigen::VectorXd filtered_diag(n);
+  double bound = 0.0;
+  for (long i = 0; i < n; ++i) {
+    double own = 0.0, lumped = 0.0, off = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p) {
+      if (inner[p] == i) own = value[p];
+      else if (strong[p]) off += std::abs(value[p]);
+      else lumped += value[p];
+    }
+    // Lumping could only break a row that is not diagonally dominant (a coarse level); keep its diagonal then.
+    const double d = own + lumped > 0.0 ? own + lumped : own;
+    filtered_diag[i] = d;
+    bound = std::max(bound, (d + off) / d);
+  }
+  const double omega = weight / bound;
+  // Row i of P has at most one entry per aggregate among i and its strong neighbours: fill rows at that bound in
+  // parallel, then compact.
+  std::vector<int> bound_start(n + 1, 0);
+  for (long i = 0; i < n; ++i) {
+    int count = 1;
+    for (int p = outer[i]; p < outer[i + 1]; ++p) count += strong[p];
+    bound_start[i + 1] = bound_start[i] + count;
+  }
+  std::vector<int> cols(bound_start[n]), used(n, 0);
+  std::vector<double> vals(bound_start[n]);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    int* c = cols.data() + bound_start[i];
+    double* v = vals.data() + bound_start[i];
+    int k = 0;
+    auto add = [&](int col, double x) {
+      for (int e = 0; e < k; ++e)
+        if (c[e] == col) {
+          v[e] += x;
+          return;
+        }
+      c[k] = col;
+      v[k++] = x;
+    };
+    if (aggregate_of[i] >= 0) add(aggregate_of[i], 1.0);
+    const double s = omega / filtered_diag[i];
+    for (int p = outer[i]; p < outer[i + 1]; ++p) {
+      const int j = inner[p];
+      if (aggregate_of[j] < 0) continue;
+      if (j == i) add(aggregate_of[j], -s * filtered_diag[i]);
+      else if (strong[p]) add(aggregate_of[j], -s * value[p]);
+    }
+    for (int e1 = 1; e1 < k; ++e1)  // sort the few columns
+      for (int e2 = e1; e2 > 0 && c[e2 - 1] > c[e2]; --e2) {
+        std::swap(c[e2 - 1], c[e2]);
+        std::swap(v[e2 - 1], v[e2]);
+      }
+    used[i] = k;
+  }
+  CsrMatrix prolongation;
+  prolongation.rows = n;
+  prolongation.cols = aggregates;
+  prolongation.outer.assign(n + 1, 0);
+  for (long i = 0; i < n; ++i) prolongation.outer[i + 1] = prolongation.outer[i] + used[i];
+  prolongation.inner.resize(prolongation.outer[n]);
+  prolongation.value.resize(prolongation.outer[n]);
+  for (long i = 0; i < n; ++i) {
+    std::copy_n(cols.begin() + bound_start[i], used[i], prolongation.inner.begin() + prolongation.outer[i]);
+    std::copy_n(vals.begin() + bound_start[i], used[i], prolongation.value.begin() + prolongation.outer[i]);
+  }
+  return prolongation;
+}
+
+}  // namespace
+
+void SmoothedAggregationAmg::setup(const Eigen::SparseMatrix<double>& a_in) {
+  levels_.clear();
+  level_unknowns_.clear();
+  level_nonzeros_.clear();
+  ok_ = true;
+  CsrMatrix a;  // symmetric, so its compressed columns are its rows
+  a.rows = a.cols = a_in.rows();
+  a.outer.assign(a_in.outerIndexPtr(), a_in.outerIndexPtr() + a_in.outerSize() + 1);
+  a.inner.assign(a_in.innerIndexPtr(), a_in.innerIndexPtr() + a_in.nonZeros());
+  a.value.assign(a_in.valuePtr(), a_in.valuePtr() + a_in.nonZeros());
+  double theta = options_.strength;
+  while (a.rows > options_.coarsest_unknowns && static_cast<int>(levels_.size()) + 1 < options_.max_levels) {
+    const Eigen::VectorXd diag = diagonalOf(a);
+    if (!(diag.minCoeff() > 0.0)) {
+      ok_ = false;
+      return;
+    }
+    std::vector<char> strong(a.nonZeros(), 0);
+    const long rows = a.rows;
+#pragma omp parallel for schedule(static)
+    for (long r = 0; r < rows; ++r)
+      for (int p = a.outer[r]; p < a.outer[r + 1]; ++p) {
+        const int c = a.inner[p];
+        strong[p] = c != r && std::abs(a.value[p]) >= theta * std::sqrt(diag[r] * diag[c]);
+      }
+    std::vector<int> aggregate_of;
+    const int aggregates = aggregate(a, strong, aggregate_of);
+    if (aggregates == 0 || aggregates > 0.8 * static_cast<double>(a.rows)) break;  // coarsening stalled
+
+    Level level;
+    level.prolongation = smoothedProlongation(a, strong, aggregate_of, aggregates, options_.smoother_weight);
+    level.restriction = transposeOf(level.prolongation);
+    const double omega = options_.smoother_weight / gershgorinBound(a, diag);
+    level.omega_over_diag = omega * diag.cwiseInverse();
+    CsrMatrix coarse = productOf(level.restriction, productOf(a, level.prolongation));
+    level_unknowns_.push_back(a.rows);
+    level_nonzeros_.push_back(a.nonZeros());
+    level.a = std::move(a);
+    levels_.push_back(std::move(level));
+    a = std::move(coarse);
+    theta *= 0.5;
+  }
+  level_unknowns_.push_back(a.rows);
+  level_nonzeros_.push_back(a.nonZeros());
+  // The coarsest level, solved exactly: its lower triangle is all a sparse LDL^T reads.
+  coarsest_ = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>(
+      a.rows, a.cols, a.nonZeros(), a.outer.data(), a.inner.data(), a.value.data());
+  if (coarsest_.rows() > 0) {
+    coarse_solver_.compute(coarsest_);
+    ok_ = coarse_solver_.info() == Eigen::Success;
+  }
+}
+
+void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  if (l == levels_.size()) {
+    x = coarsest_.rows() > 0 ? Eigen::VectorXd(coarse_solver_.solve(b)) : Eigen::VectorXd();
+    return;
+  }
+  const Level& level = levels_[l];
+  const auto n = static_cast<long>(b.size());
+  const double* w = level.omega_over_diag.data();
+  x.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) x[i] = w[i] * b[i];  // the first sweep from x = 0
+  auto sweep = [&] {
+    residualOf(level.a, b, x, level.residual);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) x[i] += w[i] * level.residual[i];
+  };
+  for (int s = 1; s < options_.smoothing_sweeps; ++s) sweep();
+  residualOf(level.a, b, x, level.residual);
+  multiply(level.restriction, level.residual, level.coarse_rhs);
+  cycle(l + 1, level.coarse_rhs, level.coarse_x);
+  multiply(level.prolongation, level.coarse_x, level.residual);  // the correction, in the residual's space
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) x[i] += level.residual[i];
+  for (int s = 0; s < options_.smoothing_sweeps; ++s) sweep();
+}
+
+void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const { cycle(0, r, z); }
+
+double SmoothedAggregationAmg::operatorComplexity() const {
+  if (level_nonzeros_.empty() || level_nonzeros_.front() == 0) return 1.0;
+  double total = 0.0;
+  for (long nnz : level_nonzeros_) total += static_cast<double>(nnz);
+  return total / static_cast<double>(level_nonzeros_.front());
+}
+
+std::string SmoothedAggregationAmg::describe() const {
+  return fmt::format(
+      "smoothed-aggregation AMG V-cycle (strength {}, {} damped-Jacobi sweep{} each side, exact below {} unknowns)",
+      options_.strength, options_.smoothing_sweeps, options_.smoothing_sweeps == 1 ? "" : "s",
+      options_.coarsest_unknowns);
+}
+
+nlohmann::json SmoothedAggregationAmg::summary() const {
+  return {{"levels", levels()}, {"unknowns", level_unknowns_}, {"operator_complexity", operatorComplexity()}};
+}
+
+}  // namespace mpsv::mps

@@ -1,0 +1,74 @@
+// Smoothed-aggregation algebraic multigrid (Vanek, Mandel & Brezina 1996) as the preconditioner of the PPE's
+// conjugate gradients: one symmetric V-cycle per CG iteration. The incomplete Cholesky needs CG iterations that
+// grow like the square root of the unknowns (22, 65, 203 at 1e3, 1e4, 1e5 particles); a multigrid cycle removes
+// the smooth error on the coarse levels, so the iteration count stays nearly flat and the step time nearly
+// linear in N.
+// Setup, per level: strong couplings |a_ij| >= theta sqrt(a_ii a_jj); greedy aggregation of strongly coupled
+// unknowns (deterministic, in index order); the tentative prolongator P0 (one aggregate = one coarse unknown,
+// constant on it); the smoothed prolongator P = (I - omega D_F^-1 A_F) P0 with the filtered matrix A_F (weak
+// couplings lumped onto the diagonal) so that P stays sparse; the Galerkin coarse matrix P^T A P. The coarsest
+// level is solved exactly (sparse LDL^T).
+// Cycle: damped Jacobi before and after the coarse correction (the same number of sweeps, so the cycle is
+// symmetric and CG-compatible); omega from the Gershgorin bound of D^-1 A, an upper bound of its spectral radius,
+// so the smoother converges on every level. Everything in the cycle is a row-wise sparse product, parallel with
+// OpenMP and independent of the thread count.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <vector>
+
+#include "mps/preconditioner.hpp"
+
+namespace mpsv::mps {
+
+// Compressed sparse rows with sorted columns: the matrices of the multigrid hierarchy.
+struct CsrMatrix {
+  long rows = 0, cols = 0;
+  std::vector<int> outer{0}, inner;
+  std::vector<double> value;
+  long nonZeros() const { return static_cast<long>(inner.size()); }
+};
+
+struct AmgOptions {
+  double strength = 0.05;        // theta on the finest level, halved on each coarser one
+  int coarsest_unknowns = 100;   // solve exactly at or below this size
+  int max_levels = 12;
+  int smoothing_sweeps = 1;      // Jacobi sweeps before and after the coarse correction
+  double smoother_weight = 4.0 / 3.0;  // omega = weight / (Gershgorin bound of D^-1 A)
+};
+
+class SmoothedAggregationAmg : public Preconditioner {
+ public:
+  explicit SmoothedAggregationAmg(AmgOptions options = {}) : options_(options) {}
+
+  void setup(const Eigen::SparseMatrix<double>& a) override;
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
+  bool ok() const override { return ok_; }
+  std::string describe() const override;
+  nlohmann::json summary() const override;
+
+  int levels() const { return static_cast<int>(levels_.size()) + 1; }
+  // Sum of the nonzeros of every level's matrix over the finest level's.
+  double operatorComplexity() const;
+
+ private:
+  struct Level {
+    CsrMatrix a;                        // this level's matrix
+    CsrMatrix prolongation;             // coarse -> this level
+    CsrMatrix restriction;              // its transpose
+    Eigen::VectorXd omega_over_diag;  // the Jacobi step omega / a_ii
+    // Work space of the cycle.
+    mutable Eigen::VectorXd x, residual, coarse_rhs, coarse_x;
+  };
+  void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+
+  AmgOptions options_;
+  std::vector<Level> levels_;  // all but the coarsest
+  Eigen::SparseMatrix<double> coarsest_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_solver_;
+  std::vector<long> level_unknowns_, level_nonzeros_;
+  bool ok_ = true;
+};
+
+}  // namespace mpsv::mps

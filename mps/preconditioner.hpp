@@ -1,0 +1,39 @@
+// Preconditioners of the PPE's conjugate gradients, one class each, chosen by the scene ([mps] preconditioner):
+// "ic0", the zero-fill incomplete Cholesky of the classic ICCG (mps/ic0.hpp), and "amg", a smoothed-aggregation
+// algebraic multigrid V-cycle (mps/amg.hpp) whose CG iteration count does not grow with the particle count.
+// A preconditioner is rebuilt for every solve (the matrix changes every step) and must be symmetric positive
+// definite and deterministic: the same for any number of threads.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mps/scheme_registry.hpp"
+
+namespace mpsv::mps {
+
+class Preconditioner {
+ public:
+  virtual ~Preconditioner() = default;
+  // `a`: symmetric, compressed, both triangles stored, sorted indices (its CSR and CSC forms coincide).
+  virtual void setup(const Eigen::SparseMatrix<double>& a) = 0;
+  // z = M^-1 r. Not thread-safe: it may use the preconditioner's own work space.
+  virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
+  // False when the last setup broke down (the solve then reports non-convergence).
+  virtual bool ok() const = 0;
+  virtual std::string describe() const = 0;
+  // What the last setup built (levels, sizes), for run.json.
+  virtual nlohmann::json summary() const { return nlohmann::json::object(); }
+};
+
+template <>
+struct SchemeKind<Preconditioner> {
+  static constexpr const char* key = "mps.preconditioner";
+  static constexpr const char* what = "PPE preconditioner";
+};
+using PreconditionerRegistry = SchemeRegistry<Preconditioner>;
+
+#define MPSV_REGISTER_PRECONDITIONER(Class, name) MPSV_REGISTER_SCHEME(::mpsv::mps::Preconditioner, Class, name)
+
+}  // namespace mpsv::mps

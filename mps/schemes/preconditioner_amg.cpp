@@ -1,0 +1,14 @@
+// "amg": the smoothed-aggregation algebraic multigrid V-cycle (mps/amg.hpp) with its default options.
+#include "mps/amg.hpp"
+
+namespace mpsv::mps {
+namespace {
+
+class SceneAmg final : public SmoothedAggregationAmg {
+ public:
+  explicit SceneAmg(const Scene&) {}
+};
+
+}  // namespace
+MPSV_REGISTER_PRECONDITIONER(SceneAmg, "amg");
+}  // namespace mpsv::mps

@@ -1,0 +1,189 @@
+// The smoothed-aggregation AMG preconditioner (mps/amg.hpp): CG iterations that do not grow with the number of
+// unknowns (where the incomplete Cholesky's do), a symmetric positive definite cycle (what CG needs), a PPE solve
+// equal to a direct one, and the same bits with one or two threads.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+#include <omp.h>
+
+#include <filesystem>
+#include <random>
+
+#include "mps/amg.hpp"
+#include "mps/ic0.hpp"
+#include "mps/kernel.hpp"
+#include "mps/neighbours.hpp"
+#include "mps/operators.hpp"
+#include "mps/pcg.hpp"
+#include "mps/ppe.hpp"
+#include "scene/scene.hpp"
+#include "test_lattice.hpp"
+
+using namespace mpsv::mps;
+
+namespace {
+
+// The PPE matrix of a compressed square of (2 half + 1)^2 fluid particles whose outer ring is free surface:
+// the MPS Laplacian (re = 3.1 l0, about 28 neighbours) with Dirichlet rows, as a run assembles it.
+struct MpsSystem {
+  Particles p;
+  KernelSet k = KernelSet::make(0.01, 2.1, 3.1);
+  NeighbourList nl;
+  std::vector<double> source;
+  explicit MpsSystem(int half) : p(mpsv::test::lattice(half, 0.0098, 0.05)) {
+    buildNeighbours(p, k.re_lap, nl);
+    numberDensity(p, nl, k.re_n, p.n);
+    const double edge = (half - 0.5) * 0.0098;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.surface[i] = std::abs(p.x[i]) > edge || std::abs(p.y[i]) > edge;
+      source.push_back(0.2 * 1000.0 * (p.n[i] - k.n0) / (k.n0 * 1e-8));
+    }
+  }
+  PpeResult solve(Preconditioner& m, PressurePoisson& ppe) {
+    PpeSettings s;
+    s.preconditioner = &m;
+    std::fill(p.p.begin(), p.p.end(), 0.0);  // cold start: every solve the same system
+    return ppe.solve(p, nl, k, 1e-4, source, s);
+  }
+};
+
+int solveIterations(Preconditioner& m, int half) {
+  MpsSystem system(half);
+  PressurePoisson ppe;
+  const PpeResult r = system.solve(m, ppe);
+  EXPECT_TRUE(r.converged) << half;
+  return r.iterations;
+}
+
+// The 5-point Laplacian on an n x n grid with Dirichlet boundaries.
+Eigen::SparseMatrix<double> poisson2d(int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  auto id = [n](int i, int j) { return i + n * j; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      t.emplace_back(id(i, j), id(i, j), 4.0);
+      if (i > 0) t.emplace_back(id(i, j), id(i - 1, j), -1.0);
+      if (i + 1 < n) t.emplace_back(id(i, j), id(i + 1, j), -1.0);
+      if (j > 0) t.emplace_back(id(i, j), id(i, j - 1), -1.0);
+      if (j + 1 < n) t.emplace_back(id(i, j), id(i, j + 1), -1.0);
+    }
+  Eigen::SparseMatrix<double> a(n * n, n * n);
+  a.setFromTriplets(t.begin(), t.end());
+  a.makeCompressed();
+  return a;
+}
+
+int poissonIterations(Preconditioner& m, int n) {
+  const auto a = poisson2d(n);
+  m.setup(a);
+  EXPECT_TRUE(m.ok());
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
+  const CgResult r = preconditionedConjugateGradient(a, m, b, x, 1e-8, 2000);
+  EXPECT_TRUE(r.converged) << n;
+  EXPECT_LT((b - a * x).norm(), 1.0001e-8 * b.norm());
+  return r.iterations;
+}
+
+}  // namespace
+
+TEST(SmoothedAggregationAmg, CgIterationsGrowFarSlowerThanIncompleteCholeskysOnThePoissonProblem) {
+  // 64^2 -> 256^2 unknowns (16 times): IC-CG needs about sqrt(16) = 4 times the iterations (measured 52 -> 176);
+  // AMG-CG adds a level and a few iterations (measured 15 -> 19).
+  SmoothedAggregationAmg amg;
+  ZeroFillIncompleteCholesky ic(1);
+  const int amg_small = poissonIterations(amg, 64), amg_large = poissonIterations(amg, 256);
+  const int ic_small = poissonIterations(ic, 64), ic_large = poissonIterations(ic, 256);
+  EXPECT_GE(amg.levels(), 3);
+  EXPECT_GT(ic_large, 3 * ic_small);
+  EXPECT_LE(amg_large, 1.5 * amg_small) << "AMG " << amg_small << " -> " << amg_large;
+  EXPECT_LE(amg_large, 25);
+  EXPECT_LT(amg.operatorComplexity(), 2.0);
+}
+
+TEST(SmoothedAggregationAmg, CgIterationsStayFlatOnTheMpsPressureMatrix) {
+  // 41^2, 81^2 and 161^2 particles (about 1 700 to 26 000): the PPE of MPS, radius 3.1 l0, jittered lattice.
+  SmoothedAggregationAmg amg;
+  ZeroFillIncompleteCholesky ic(1);
+  const int amg_small = solveIterations(amg, 20), amg_mid = solveIterations(amg, 40), amg_large = solveIterations(amg, 80);
+  const int ic_small = solveIterations(ic, 20), ic_large = solveIterations(ic, 80);
+  EXPECT_GE(amg.levels(), 3);
+  EXPECT_GT(ic_large, 2 * ic_small);
+  EXPECT_LE(amg_large, amg_small + 3) << "AMG " << amg_small << ", " << amg_mid << ", " << amg_large;
+  EXPECT_LE(amg_large, 20);
+  EXPECT_LT(amg_large, ic_large / 2);
+}
+
+TEST(SmoothedAggregationAmg, TheCycleIsSymmetricPositiveDefinite) {
+  MpsSystem system(30);
+  PressurePoisson ppe;
+  system.solve(*std::make_unique<ZeroFillIncompleteCholesky>(1), ppe);  // assembles the matrix
+  SmoothedAggregationAmg amg;
+  amg.setup(ppe.matrix());
+  ASSERT_TRUE(amg.ok());
+  ASSERT_GE(amg.levels(), 2);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  const auto n = ppe.matrix().rows();
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd u(n), v(n), mu, mv;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      u[i] = g(rng);
+      v[i] = g(rng);
+    }
+    amg.apply(u, mu);
+    amg.apply(v, mv);
+    EXPECT_NEAR(v.dot(mu), u.dot(mv), 1e-10 * mu.norm() * v.norm());
+    EXPECT_GT(u.dot(mu), 0.0);
+  }
+}
+
+TEST(SmoothedAggregationAmg, PpeSolveMatchesADirectSolve) {
+  MpsSystem system(25);
+  PressurePoisson ppe;
+  SmoothedAggregationAmg amg;
+  PpeSettings s;
+  s.preconditioner = &amg;
+  s.tolerance = 1e-10;
+  const PpeResult r = ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s);
+  ASSERT_TRUE(r.converged);
+  Eigen::VectorXd p(r.unknowns);
+  for (std::size_t i = 0; i < system.p.size(); ++i)
+    if (ppe.unknownOf()[i] >= 0) p[ppe.unknownOf()[i]] = system.p.p[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(ppe.matrix());
+  const Eigen::VectorXd exact = direct.solve(ppe.rhs());
+  EXPECT_LT((exact - p).norm() / exact.norm(), 1e-8);
+}
+
+TEST(SmoothedAggregationAmg, SolveIsTheSameBitForBitWithOneOrTwoThreads) {
+  MpsSystem s1(30), s2(30);
+  SmoothedAggregationAmg m1, m2;
+  PressurePoisson ppe1, ppe2;
+  omp_set_dynamic(0);
+  omp_set_num_threads(1);
+  const PpeResult r1 = s1.solve(m1, ppe1);
+  omp_set_num_threads(2);
+  const PpeResult r2 = s2.solve(m2, ppe2);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_TRUE(r1.converged && r2.converged);
+  EXPECT_EQ(r1.iterations, r2.iterations);
+  for (std::size_t i = 0; i < s1.p.size(); ++i) EXPECT_EQ(s1.p.p[i], s2.p.p[i]) << i;
+}
+
+TEST(PreconditionerChoice, TheSceneNamesItAndAnUnknownNameIsRejectedWithTheChoices) {
+  const auto file = std::filesystem::path(MPSV_SOURCE_DIR) / "scenes" / "dam_break.toml";
+  const auto scene = mpsv::loadScene(file, {mpsv::parseOverride("mps.preconditioner=multigrid")});
+  try {
+    PreconditionerRegistry::instance().create(scene.mps.preconditioner, scene);
+    FAIL() << "an unknown preconditioner was accepted";
+  } catch (const mpsv::SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("dam_break.toml"), std::string::npos) << what;
+    EXPECT_NE(what.find("mps.preconditioner"), std::string::npos) << what;
+    EXPECT_NE(what.find("amg, ic0"), std::string::npos) << what;
+  }
+  for (const char* name : {"amg", "ic0"}) {
+    const auto chosen = mpsv::loadScene(file, {mpsv::parseOverride(std::string("mps.preconditioner=") + name)});
+    EXPECT_NE(PreconditionerRegistry::instance().create(chosen.mps.preconditioner, chosen), nullptr) << name;
+  }
+}
