@@ -4,7 +4,8 @@
 # thread and one on 2 threads, alternating, so that a change of machine load hits both thread counts alike.
 # Prints per size the step time and the stage shares, the exponent p of t_step ~ N^p (least squares of log t
 # against log N) for each thread count, and the speed-up t(1)/t(2) per size. Raw JSON goes to OUTDIR.
-# Usage: bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the mpsv_bench target)
+# Usage: [MPSV_BENCH_SET="mps.preconditioner=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
+# mpsv_bench target; MPSV_BENCH_SET overrides scene keys, e.g. the preconditioner, default AMG)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/bench_step_scaling}
@@ -13,6 +14,7 @@ bin=$build/bench/mpsv_bench
 [ -x "$bin" ] || { echo "no $bin: build the mpsv_bench target first" >&2; exit 2; }
 mkdir -p "$out"
 echo "load before: $(uptime)"
+echo "scene overrides (MPSV_BENCH_SET): ${MPSV_BENCH_SET:-none}"
 for n in 13 59 212; do
   for threads in 1 2; do
     OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_Step/$n/" \

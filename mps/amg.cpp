@@ -57,8 +57,9 @@ CsrMatrix transposeOf(const CsrMatrix& m) {
   return t;
 }
 
-// C = A B (Gustavson: one dense accumulator row per thread), rows in parallel, columns sorted; each row is summed
-// in the same order whatever the thread count.
+// C = A B (Gustavson: one accumulator row per thread), rows in parallel; each row is summed in the same order
+// whatever the thread count. Columns come in the order of first appearance, not sorted: nothing in the cycle needs
+// them sorted (the coarsest level is sorted by its conversion to column storage).
 CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
   CsrMatrix c;
   c.rows = a.rows;
@@ -103,7 +104,6 @@ CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
         }
       }
       for (const auto& e : row) slot[e.first] = -1;
-      std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       int out = c.outer[r];
       for (const auto& [col, v] : row) {
         c.inner[out] = col;

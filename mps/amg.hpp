@@ -22,7 +22,7 @@
 
 namespace mpsv::mps {
 
-// Compressed sparse rows with sorted columns: the matrices of the multigrid hierarchy.
+// Compressed sparse rows (columns in any fixed order): the matrices of the multigrid hierarchy.
 struct CsrMatrix {
   long rows = 0, cols = 0;
   std::vector<int> outer{0}, inner;

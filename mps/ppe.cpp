@@ -1,5 +1,6 @@
 #include "mps/ppe.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -27,25 +28,24 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   const LaplacianModel* model = s.laplacian;
   const double re = model ? model->radius() : k.re_lap;
 
-  // CSR, one row per unknown: count, then fill. The matrix is symmetric, so the same arrays are its CSC form.
-  std::vector<int> outer(m + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < m; ++r) {
-    const int i = particle_of_[r];
-    int count = 1;  // diagonal
-    for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb)
-      if (nb->r < re && unknown_of_[nb->j] >= 0) ++count;
-    outer[r + 1] = count;
-  }
-  for (long r = 0; r < m; ++r) outer[r + 1] += outer[r];
-  std::vector<int> inner(outer[m]);
-  std::vector<double> values(outer[m]);
+  // CSR, one row per unknown, in one pass over the neighbour list (the largest array of the step): each row is
+  // filled at its bound (diagonal + every listed neighbour) in parallel, then the rows are packed. The buffers are
+  // members, so their memory is reused from step to step.
+  std::vector<int>& bound = row_bound_;
+  bound.assign(m + 1, 0);
+  for (long r = 0; r < m; ++r) bound[r + 1] = bound[r] + 1 + static_cast<int>(nl.count(particle_of_[r]));
+  bounded_inner_.resize(bound[m]);
+  bounded_values_.resize(bound[m]);
+  std::vector<int>& outer = outer_;
+  outer.assign(m + 1, 0);
   rhs_.resize(m);
   solution_.resize(m);
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < m; ++r) {
     const int i = particle_of_[r];
-    const int row_begin = outer[r];
+    int* inner = bounded_inner_.data();
+    double* values = bounded_values_.data();
+    const int row_begin = bound[r];
     int pos = row_begin;
     double diag = diag_extra;
     for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
@@ -67,10 +67,19 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
         std::swap(inner[b1 - 1], inner[b1]);
         std::swap(values[b1 - 1], values[b1]);
       }
+    outer[r + 1] = pos + 1 - row_begin;
     rhs_[r] = source[i];
     solution_[r] = p.p[i];
   }
-  matrix_ = Eigen::Map<const Eigen::SparseMatrix<double>>(m, m, outer[m], outer.data(), inner.data(), values.data());
+  for (long r = 0; r < m; ++r) outer[r + 1] += outer[r];
+  inner_.resize(outer[m]);
+  values_.resize(outer[m]);
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < m; ++r) {
+    std::copy_n(bounded_inner_.begin() + bound[r], outer[r + 1] - outer[r], inner_.begin() + outer[r]);
+    std::copy_n(bounded_values_.begin() + bound[r], outer[r + 1] - outer[r], values_.begin() + outer[r]);
+  }
+  matrix_ = Eigen::Map<const Eigen::SparseMatrix<double>>(m, m, outer[m], outer.data(), inner_.data(), values_.data());
 }
 
 PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const KernelSet& k, double dt,

@@ -67,6 +67,8 @@ class PressurePoisson {
   std::vector<int> unknown_of_;  // particle -> unknown, -1 if none
   std::vector<int> particle_of_;
   Eigen::SparseMatrix<double> matrix_;
+  std::vector<int> row_bound_, bounded_inner_, outer_, inner_;  // assembly buffers, reused between steps
+  std::vector<double> bounded_values_, values_;
   Eigen::VectorXd rhs_, solution_;
   ZeroFillIncompleteCholesky default_preconditioner_{2};
 };
