@@ -179,6 +179,10 @@ void BM_PpeSolve(benchmark::State& state) {
   state.counters["unknowns"] = r.unknowns;
   state.counters["iterations"] = r.iterations;
   state.counters["setup_share"] = ic / (ic + cg);
+  if (const auto* amg = dynamic_cast<const mps::SmoothedAggregationAmg*>(m.get())) {
+    state.counters["levels"] = amg->levels();
+    state.counters["operator_complexity"] = amg->operatorComplexity();
+  }
 }
 
 // One whole step; counters: per-stage seconds per step (the same StageTimes that run.json reports).

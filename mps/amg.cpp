@@ -353,8 +353,4 @@ std::string SmoothedAggregationAmg::describe() const {
       options_.coarsest_unknowns);
 }
 
-nlohmann::json SmoothedAggregationAmg::summary() const {
-  return {{"levels", levels()}, {"unknowns", level_unknowns_}, {"operator_complexity", operatorComplexity()}};
-}
-
 }  // namespace mpsv::mps

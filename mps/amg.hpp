@@ -46,7 +46,6 @@ class SmoothedAggregationAmg : public Preconditioner {
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
   bool ok() const override { return ok_; }
   std::string describe() const override;
-  nlohmann::json summary() const override;
 
   int levels() const { return static_cast<int>(levels_.size()) + 1; }
   // Sum of the nonzeros of every level's matrix over the finest level's.

@@ -27,7 +27,6 @@ class ZeroFillIncompleteCholesky : public Preconditioner {
     apply(z);
   }
   std::string describe() const override;
-  nlohmann::json summary() const override { return {{"blocks", blocks_}, {"shifts", shifts_}}; }
 
   // `outer`/`inner`/`values`: a symmetric matrix in compressed form with both triangles stored and sorted
   // indices (the CSR and CSC forms coincide); its lower triangle is factorised.

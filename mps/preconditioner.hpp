@@ -6,7 +6,6 @@
 #pragma once
 
 #include <Eigen/Sparse>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mps/scheme_registry.hpp"
@@ -23,8 +22,6 @@ class Preconditioner {
   // False when the last setup broke down (the solve then reports non-convergence).
   virtual bool ok() const = 0;
   virtual std::string describe() const = 0;
-  // What the last setup built (levels, sizes), for run.json.
-  virtual nlohmann::json summary() const { return nlohmann::json::object(); }
 };
 
 template <>

@@ -106,7 +106,6 @@ class Pressure final : public Effect {
             {"solver", "deterministic parallel preconditioned CG"},
             {"preconditioner", preconditioner_name_},
             {"preconditioner_model", preconditioner_->describe()},
-            {"preconditioner_last_setup", preconditioner_->summary()},
             {"tolerance", settings_.tolerance},
             {"max_iterations", settings_.max_iterations}};
   }
