@@ -17,6 +17,15 @@
 // (fluid and wall particles), term (2) over every neighbour (a fluid particle pushed into the dummy layers is
 // pushed back as well). Our form of dP_ij (a quadratic in the overlap, d_A = l0) follows the paper's idea; its
 // exact constants are ours.
+//
+// "corrected_ds_wet" is "corrected_ds" whose pressure partners are the fluid and the wetted wall particles only:
+// a wall particle on the free surface (n* < beta n0) is dry, in the air above the water or beside a thin film,
+// and its Dirichlet p = 0 is not a pressure of the fluid next to it. Why (measured, tests/scene/hydrostatic_test.cpp):
+// in still water the surface condition sits at the centres of the top fluid row, so the linear hydrostatic field
+// is 0 there and -rho g l0 one row higher; the side-wall particle one row above the water reads 0, more than the
+// field, and the corrective matrix turns that into a push down and away from the wall on the corner particle
+// (about 0.75 m/s2 at l0 = 5 mm). Leaving dry walls out keeps a linear field exact at the corner (the corrective
+// matrix fills the one-sided neighbourhood), and the tank stays within 0.07 l0 for 1 s instead of 0.19 l0.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -30,7 +39,8 @@ namespace {
 
 class OwnReferenceStabilisedGradient : public PressureGradient {
  public:
-  OwnReferenceStabilisedGradient(const Scene& s, bool corrected) : d_a_(s.mps.l0), rho0_(s.water.density), corrected_(corrected) {}
+  OwnReferenceStabilisedGradient(const Scene& s, bool corrected, bool wet_walls_only = false)
+      : d_a_(s.mps.l0), rho0_(s.water.density), corrected_(corrected), wet_walls_only_(wet_walls_only) {}
   void compute(const StepContext& ctx, std::vector<double>& gx, std::vector<double>& gy) const override {
     const Particles& p = ctx.particles;
     const NeighbourList& nl = ctx.neighbours;
@@ -47,7 +57,7 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
         if (r >= re || r <= 0.0) continue;
         const int j = nb->j;
         const double wr2 = weight(r, re) / (r * r);
-        if (p.carriesPressure(j)) {
+        if (p.carriesPressure(j) && !(wet_walls_only_ && p.kind[j] == Kind::Wall && p.surface[j])) {
           const double f = (p.p[j] - p.p[i]) * wr2;
           sx += f * nb->dx;
           sy += f * nb->dy;
@@ -84,9 +94,10 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
     }
   }
   std::string describe() const override {
-    return fmt::format("{}own-pressure gradient + dynamic stabilisation (Tsuruta, Khayyer & Gotoh 2013) below d_A = "
+    return fmt::format("{}own-pressure gradient{} + dynamic stabilisation (Tsuruta, Khayyer & Gotoh 2013) below d_A = "
                        "{:.4g} m",
-                       corrected_ ? "corrective-matrix (Khayyer & Gotoh 2011) " : "", d_a_);
+                       corrected_ ? "corrective-matrix (Khayyer & Gotoh 2011) " : "",
+                       wet_walls_only_ ? " (partners: fluid and wetted walls; walls on the surface are dry)" : "", d_a_);
   }
 
  private:
@@ -95,6 +106,7 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
   static constexpr double kMinEigen = 0.1;
   double d_a_, rho0_;
   bool corrected_;
+  bool wet_walls_only_;  // dry (surface-flagged) wall particles are no pressure partners
 };
 
 class OwnDs final : public OwnReferenceStabilisedGradient {
@@ -106,7 +118,13 @@ class CorrectedDs final : public OwnReferenceStabilisedGradient {
   explicit CorrectedDs(const Scene& s) : OwnReferenceStabilisedGradient(s, true) {}
 };
 
+class CorrectedDsWet final : public OwnReferenceStabilisedGradient {
+ public:
+  explicit CorrectedDsWet(const Scene& s) : OwnReferenceStabilisedGradient(s, true, true) {}
+};
+
 }  // namespace
 MPSV_REGISTER_PRESSURE_GRADIENT(OwnDs, "own_ds");
 MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDs, "corrected_ds");
+MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDsWet, "corrected_ds_wet");
 }  // namespace mpsv::mps

@@ -28,9 +28,11 @@ struct Lattice {
   StepStats stats;
   std::size_t c = 0;
 
-  explicit Lattice(double (*f)(double, double), bool upper_half_removed = false) {
+  // With `dry_wall`, a wall particle on the free surface (p = 0) one row above and one column left of the centre.
+  explicit Lattice(double (*f)(double, double), bool upper_half_removed = false, bool dry_wall = false) {
     scene.mps.l0 = kL0;
     scene.water.density = 1000.0;  // the stabilisation's pair density in a single-density scene
+    if (dry_wall) p.add(Kind::Wall, -kL0, kL0, 1000.0, 0);  // fixed particles come first
     const Particles full = test::lattice(6, kL0);
     for (std::size_t i = 0; i < full.size(); ++i) {
       if (upper_half_removed && full.y[i] > 1e-9) continue;
@@ -38,6 +40,7 @@ struct Lattice {
       p.add(Kind::Fluid, full.x[i], full.y[i], 1000.0, 0);
     }
     for (std::size_t i = 0; i < p.size(); ++i) p.p[i] = f(p.x[i], p.y[i]);
+    if (dry_wall) p.p[0] = 0.0, p.surface[0] = 1;
     buildNeighbours(p, k.re_lap, nl);
   }
   void gradient(const std::string& model, double& gx, double& gy) {
@@ -93,6 +96,19 @@ TEST(PressureGradient, CorrectiveMatrixIsExactOnAOneSidedNeighbourhood) {
   s.gradient("corrected_ds", gx, gy);
   EXPECT_NEAR(gx, 3000.0, 1e-6);
   EXPECT_NEAR(gy, -2000.0, 1e-6);
+}
+
+// A corner of still water: the centre is a top-row particle (nothing above it) and a side-wall particle one row
+// higher is dry (on the free surface, p = 0, off the linear field). "corrected_ds" takes it as a partner and
+// errs; "corrected_ds_wet" leaves it out and stays exact.
+TEST(PressureGradient, DryWallParticlesAreNoPartnersOfTheWetVariant) {
+  Lattice s(linear, true, true);
+  double gx, gy;
+  s.gradient("corrected_ds_wet", gx, gy);
+  EXPECT_NEAR(gx, 3000.0, 1e-6);
+  EXPECT_NEAR(gy, -2000.0, 1e-6);
+  s.gradient("corrected_ds", gx, gy);
+  EXPECT_GT(std::hypot(gx - 3000.0, gy + 2000.0), 100.0);  // its p = 0 is 950 Pa off the field
 }
 
 TEST(PressureGradient, UnknownNameIsASceneError) {

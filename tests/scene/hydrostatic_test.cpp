@@ -1,23 +1,25 @@
-// Water at rest for 1 s: hydrostatic pressure at the bottom, particles that stay put, mass conserved.
-// OPEN: no scheme here keeps every particle within 0.1 l0 for the whole second (the largest displacement of
-// any particle at any output time is what is asserted). What moves is the top particle row, mostly next to the
-// side walls. Two causes, measured (session 2, /tmp diagnostics printing p and n - n0 around the corner):
-// - the number-density deficit of the rows below the surface (row 2 misses the w(2 l0) = 0.05 of the row that
-//   is not above it, n = 0.992 n0): the PND source reads it as expansion and pulls those rows together; the
-//   top rows contract towards the middle (displacement growing linearly towards the walls, 0.3 l0 at the wall
-//   after 0.5 s with the standard source);
-// - the side-wall particles at the same heights have no deficit (the wall goes on above the water), so in the
-//   first steps their pressure leads the fluid's (19 Pa against 0 at step 2, 57 against 38 at step 3) and kicks
-//   the corner particles away from the wall (8 mm/s within 10 ms).
+// Water at rest for 1 s: hydrostatic pressure at the bottom, particles that stay put, mass conserved (issue 2).
+// The largest displacement of any particle at any step is what is asserted (< 0.1 l0). What moves is the top
+// particle row, mostly next to the side walls. Causes measured (session 2, diagnostics printing p and n - n0 around
+// the corner):
+// - the side-wall particles one row above the water are on the free surface (p = 0), while the linear hydrostatic
+//   field whose zero sits at the top fluid row is -rho g l0 there; with them as gradient partners the corrective
+//   matrix pushes the corner particle down and away from the wall (0.75 m/s2 in the first steps). The scene's
+//   "corrected_ds_wet" leaves dry (surface-flagged) wall particles out of the gradient;
+// - the number-density deficit of the row below the surface (it misses the w(2 l0) = 0.05 of the row that is not
+//   above it, n = 0.992 n0) lowers that row's pressure through the PND term of the source. Leaving that deficit out
+//   of the source (compressions only within re of the surface) lifted the top row by 0.03 l0 and made the drift
+//   worse (0.13 l0 instead of 0.07 l0): the deficit term happens to offset the one-sided Laplacian there.
 // Largest displacement over 1 s, l0 = 5 mm (bed pressure within 0.5 % of rho g h in every case that ran):
 //   min gradient, PND source ........................................ about 9 l0 (lattice sliding mode)
 //   corrected_ds, PND (relax 0.2), dt 1e-3 s .......................... 0.71 l0
 //   corrected_ds, PND, dt 5e-4 s ..................................... 0.14 l0
 //   corrected_ds, mixed source relax 0.1 / 0.03, dt 5e-4 s ............ 0.21 / 0.19 l0
-//   corrected_ds, mixed relax 0.03, HL Laplacian, dt 5e-4 s (the scene) 0.18 l0 (0.10 at t = 1 s)
+//   corrected_ds, mixed relax 0.03, HL Laplacian, dt 5e-4 s ........... 0.19 l0 (0.10 at t = 1 s)
 //   corrected_ds, HS + ECS, HL, dt 5e-4 s ............................. 0.13 l0
 //   own_ds (no corrective matrix) ..................................... 2.6 l0
-// Still open.
+//   corrected_ds_wet, mixed relax 0.03, HL, dt 5e-4 s (the scene) ..... 0.065 l0 (bottom row, x = 0.1625 m)
+// Beyond 1 s a slow instability grows in every variant (tests/hard, StillWaterTenSeconds).
 #include <gtest/gtest.h>
 
 #include <cmath>
