@@ -25,7 +25,7 @@
 // is 0 there and -rho g l0 one row higher; the side-wall particle one row above the water reads 0, more than the
 // field, and the corrective matrix turns that into a push down and away from the wall on the corner particle
 // (about 0.75 m/s2 at l0 = 5 mm). Leaving dry walls out keeps a linear field exact at the corner (the corrective
-// matrix fills the one-sided neighbourhood), and the tank stays within 0.07 l0 for 1 s instead of 0.19 l0.
+// matrix fills the one-sided neighbourhood), and the tank stays within 0.07 l0 for 1 s instead of 0.19 l0 (mixed source 0.03, HL Laplacian).
 #include <fmt/format.h>
 
 #include <algorithm>

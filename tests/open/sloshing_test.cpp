@@ -1,9 +1,15 @@
 // The fast version of the hard case "impact on the right wall and sloshing after it" (tests/hard): the dam break at
 // L/20 to t = 3 s with the hard-case checks (tests/hard/hard_case.hpp).
-// OPEN: measured 2026-12-14 (one thread): the run stops at step 2213, t = 0.857 s, when the returning wave
-// collapses near the floor (particle at (0.306, 0.038) m at 14.8 m/s, above the 14.36 m/s bound); before that the
-// kinetic energy has reached 1.23 times the initial potential energy (energy is created, not dissipated, at the
-// impacts) and 6 particles have been thrown over the side walls out of the domain.
+// OPEN (measured 2026-12-14 session 3, HS + ECS source, one thread, loaded machine): this L/20 run now completes
+// (5169 steps, 112 s wall, max KE/PE0 0.559, max speed 8.33 m/s, nothing lost), but only just: the same scene
+// stepped without landing on the output times (an energy audit with its own loop) stops at t = 1.023 s
+// (20.5 m/s at the left wall). Energy is created, not dissipated, where the returning wave plunges (t = 0.74 to
+// 0.88 s: +17.6 J/m against an initial 61 J/m, in single steps of up to +3.4 J/m). It is neither the collision
+// model (no collision in those steps) nor the time step (Courant 0.1 creates 19.4 J/m): two or three near-surface
+// particles at p = 5e4 to 1e5 Pa, next to surface particles (p = 0), are thrown apart at 4 to 8 m/s in one step by
+// the minimum-pressure gradient, whose reference p^ = 0 turns the whole local pressure into repulsion. The
+// own-pressure gradient (corrected_ds_wet) creates 0.77 J/m here but diverges at L/40 (its dynamic stabilisation
+// grows as 1/dt^2 when the step shrinks at the impact). The L/40 case (tests/hard) stops at t = 0.838 s.
 #include "../hard/hard_case.hpp"
 
 using namespace mpsv;

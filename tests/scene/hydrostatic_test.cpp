@@ -18,8 +18,10 @@
 //   corrected_ds, mixed relax 0.03, HL Laplacian, dt 5e-4 s ........... 0.19 l0 (0.10 at t = 1 s)
 //   corrected_ds, HS + ECS, HL, dt 5e-4 s ............................. 0.13 l0
 //   own_ds (no corrective matrix) ..................................... 2.6 l0
-//   corrected_ds_wet, mixed relax 0.03, HL, dt 5e-4 s (the scene) ..... 0.065 l0 (bottom row, x = 0.1625 m)
-// Beyond 1 s a slow instability grows in every variant (tests/hard, StillWaterTenSeconds).
+//   corrected_ds_wet, mixed relax 0.03, HL, dt 5e-4 s ................. 0.065 l0 (4.7 l0 after 10 s: it grows)
+//   corrected_ds_wet, mixed relax 0.02, standard Laplacian (the scene) . 0.073 l0 (0.27 l0 after 10 s, bounded)
+//   corrected_ds_wet, mixed relax 0.01, standard Laplacian ............ 0.094 l0 (0.29 l0 after 10 s)
+// Over 10 s (tests/hard, StillWaterTenSeconds) no variant stays within 0.1 l0.
 #include <gtest/gtest.h>
 
 #include <cmath>
