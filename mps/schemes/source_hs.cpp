@@ -8,6 +8,12 @@
 //   HS + ECS (Khayyer & Gotoh 2011, J. Comput. Phys. 230): adds the error-compensating source
 //       rho_ref [ |e_i| (1/(n0 dt)) Dn_i/Dt + |dt Dn_i/Dt / n0| (n*_i - n0) / (n0 dt^2) ],  e_i = (n*_i - n0)/n0,
 //       which pulls the density back to n0 in proportion to how far it has drifted and how fast it changes.
+//   "hs_lattice", "hs_ecs_lattice": the same with the constant 1/n0 replaced by the lattice normalisation
+//       1 / sum_j re x_j^2 / r_j^3 over the initial lattice (as the HL Laplacian is normalised), so that D = -div u
+//       exactly for a linear velocity field on the lattice. Why (measured, energy audit of the dam break at L/20
+//       to t = 1 s, min gradient): with 1/n0 the pressure of a plunging collapse is 1.42 times too high and the
+//       minimum-pressure gradient throws near-surface pairs apart; the total energy KE + PE gains 17.0 J/m in
+//       rising steps (initial 61 J/m), 3.0 J/m with the lattice constant (the PND source: 0.54 J/m).
 // b > 0 for a compressing particle, the sign of the standard PND source (mps/schemes/source_pnd.cpp).
 #include <fmt/format.h>
 
@@ -22,7 +28,21 @@ namespace {
 
 class HigherOrderSource : public PressureSource {
  public:
-  HigherOrderSource(const Scene& s, bool compensate) : rho0_(s.water.density), compensate_(compensate) {}
+  HigherOrderSource(const Scene& s, bool compensate, bool lattice_normalised = false)
+      : rho0_(s.water.density), compensate_(compensate), lattice_normalised_(lattice_normalised) {
+    if (lattice_normalised_) {
+      // sum_j re x_j^2 / r_j^3 over the square lattice within re (j != i)
+      const double l0 = s.mps.l0, re = s.mps.re_density * l0;
+      const int reach = static_cast<int>(std::ceil(s.mps.re_density));
+      double sum = 0.0;
+      for (int a = -reach; a <= reach; ++a)
+        for (int c = -reach; c <= reach; ++c) {
+          const double r = l0 * std::hypot(a, c);
+          if (r > 0.0 && r < re) sum += re * (a * l0) * (a * l0) / (r * r * r);
+        }
+      lattice_scale_ = 1.0 / sum;
+    }
+  }
   void compute(const StepContext& ctx, std::vector<double>& b) const override {
     const Particles& p = ctx.particles;
     const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0, dt = ctx.dt;
@@ -37,7 +57,7 @@ class HigherOrderSource : public PressureSource {
         const double ru = (p.vx[nb->j] - p.vx[i]) * nb->dx + (p.vy[nb->j] - p.vy[i]) * nb->dy;
         dndt -= re * ru / (r * r * r);
       }
-      const double rate = dndt / n0;  // (1/n0) Dn/Dt
+      const double rate = lattice_normalised_ ? dndt * lattice_scale_ : dndt / n0;  // (1/n0) Dn/Dt or -div u
       double value = rho0_ * rate / dt;
       if (compensate_) {
         const double e = (p.n[i] - n0) / n0;
@@ -47,13 +67,16 @@ class HigherOrderSource : public PressureSource {
     }
   }
   std::string describe() const override {
-    return compensate_ ? "higher-order source (Khayyer & Gotoh 2009) + error-compensating source (Khayyer & Gotoh 2011)"
-                       : "higher-order source rho/(n0 dt) Dn/Dt (Khayyer & Gotoh 2009)";
+    const std::string norm = lattice_normalised_ ? ", constant normalised on the lattice" : "";
+    return compensate_ ? "higher-order source (Khayyer & Gotoh 2009) + error-compensating source (Khayyer & Gotoh 2011)" + norm
+                       : "higher-order source rho/(n0 dt) Dn/Dt (Khayyer & Gotoh 2009)" + norm;
   }
 
  private:
   double rho0_;
   bool compensate_;
+  bool lattice_normalised_;
+  double lattice_scale_ = 0.0;  // 1 / sum_j re x_j^2 / r_j^3 on the lattice (lattice_normalised_ only)
 };
 
 class Hs final : public HigherOrderSource {
@@ -65,7 +88,18 @@ class HsEcs final : public HigherOrderSource {
   explicit HsEcs(const Scene& s) : HigherOrderSource(s, true) {}
 };
 
+class HsLattice final : public HigherOrderSource {
+ public:
+  explicit HsLattice(const Scene& s) : HigherOrderSource(s, false, true) {}
+};
+class HsEcsLattice final : public HigherOrderSource {
+ public:
+  explicit HsEcsLattice(const Scene& s) : HigherOrderSource(s, true, true) {}
+};
+
 }  // namespace
 MPSV_REGISTER_PRESSURE_SOURCE(Hs, "hs");
+MPSV_REGISTER_PRESSURE_SOURCE(HsLattice, "hs_lattice");
+MPSV_REGISTER_PRESSURE_SOURCE(HsEcsLattice, "hs_ecs_lattice");
 MPSV_REGISTER_PRESSURE_SOURCE(HsEcs, "hs_ecs");
 }  // namespace mpsv::mps

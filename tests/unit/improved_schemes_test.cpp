@@ -90,6 +90,28 @@ TEST(HigherOrderSource, ZeroForATranslationPositiveForACompression) {
   }
 }
 
+// The lattice-normalised variants ("hs_lattice", "hs_ecs_lattice") give exactly rho (-div u) / dt for a linear
+// velocity field on the lattice (ECS adds nothing at n = n0), where Khayyer & Gotoh's 1/n0 gives 1.42 times that.
+TEST(HigherOrderSource, LatticeNormalisedRateIsMinusTheDivergence) {
+  for (const std::string name : {"hs_lattice", "hs_ecs_lattice"}) {
+    Cloud s;
+    for (std::size_t i = 0; i < s.p.size(); ++i) s.p.n[i] = s.k.n0;
+    const auto source = PressureSourceRegistry::instance().create(name, s.scene);
+    auto ctx = s.context();
+    std::vector<double> b;
+    struct Field { double axx, axy, ayx, ayy; };
+    for (const Field f : {Field{-0.5, 0.0, 0.0, -0.5}, Field{0.7, 0.0, 0.0, 0.0}, Field{0.2, 0.3, -0.1, -0.6}}) {
+      for (std::size_t i = 0; i < s.p.size(); ++i) {
+        s.p.vx[i] = f.axx * s.p.x[i] + f.axy * s.p.y[i];
+        s.p.vy[i] = f.ayx * s.p.x[i] + f.ayy * s.p.y[i];
+      }
+      source->compute(ctx, b);
+      const double expected = 1000.0 * -(f.axx + f.ayy) / 1e-3;
+      EXPECT_NEAR(b[s.c], expected, 1e-9 * std::abs(expected) + 1e-6) << name;
+    }
+  }
+}
+
 TEST(HigherOrderSource, ErrorCompensationPushesACompressedParticleApart) {
   Cloud s;
   // A particle at rest whose density is 2 % above n0: HS alone sees no rate of change (zero), ECS adds nothing
