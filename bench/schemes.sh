@@ -23,6 +23,7 @@ schemes=(
   "HL|mps.pressure_source=pnd mps.laplacian=hl"
   "HS|mps.pressure_source=hs"
   "HS+ECS|mps.pressure_source=hs_ecs"
+  "HS+ECS_lattice|mps.pressure_source=hs_ecs_lattice"
   "HS+ECS+HL|mps.pressure_source=hs_ecs mps.laplacian=hl"
   "CMPS|mps.pressure_source=pnd mps.pressure_gradient=cmps"
   "mixed|mps.pressure_source=mixed"
