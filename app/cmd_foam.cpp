@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
+#include "foam_cases/balance.hpp"
 #include "foam_cases/case_writer.hpp"
 #include "foam_cases/runner.hpp"
 #include "foam_cases/series.hpp"
@@ -163,10 +164,21 @@ int runFoam(const FoamOptions& o) {
   run["volume_balance_final"] = std::abs(rows.back().m.fluid_volume - v0) / v0;
   run["logs"] = result.stages;
   run["crosscheck"] = crossCheck(dir, rows, g.depth, scene.probes.reservoir.has_value());
+  // Every step, from the function objects: alpha in [0, 1], and the water in the mesh plus what left over the top.
+  const auto bounds = foam::readAlphaBounds(dir);
+  const auto water = foam::readWaterBalance(dir, v0, g.depth);
+  if (bounds) run["alpha_bounds"] = bounds->toJson();
+  if (water) run["water_balance"] = water->toJson();
   writeJson(dir / "run.json", run);
   fmt::print("foam: {} steps to t = {} s in {:.1f} s wall ({:.1f} s solver); volume balance {:.3e}; {} rows in {}\n",
              result.steps, result.time_reached, total_wall, result.solver_wall_seconds, balance, rows.size(),
              (dir / "series.csv").string());
+  if (bounds)
+    fmt::print("foam: alpha.water in [{:.3e}, 1 + {:.3e}] over {} steps\n", bounds->min, bounds->max - 1.0,
+               bounds->steps);
+  if (water)
+    fmt::print("foam: water balance with the outflow over the top ({:.3e} of V0): max |V + Q - V0| / V0 = {:.3e}\n",
+               water->outflow_fraction, water->max_error);
   return 0;
 }
 

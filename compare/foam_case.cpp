@@ -90,6 +90,17 @@ std::vector<double> CaseReader::alpha(double time) const {
   return out;
 }
 
+std::vector<double> CaseReader::scalar(double time, const std::string& field) const {
+  std::vector<double> out;
+  for (const Part& part : parts_) {
+    const TimeDir* t = timeDir(part, time);
+    if (!t || !fs::exists(t->path / field)) return {};
+    const auto v = readScalarField(t->path / field, part.mesh.cells);
+    out.insert(out.end(), v.begin(), v.end());
+  }
+  return out;
+}
+
 std::vector<double> CaseReader::speed(double time, const std::string& field) const {
   std::vector<double> out;
   for (const Part& part : parts_) {

@@ -25,6 +25,8 @@ class CaseReader {
   const std::vector<double>& times() const { return times_; }
   // alpha.water of all cells at one of times(), in the order of geometry().
   std::vector<double> alpha(double time) const;
+  // Any scalar field of all cells (e.g. "p"), same order; empty when a part lacks the file at that time.
+  std::vector<double> scalar(double time, const std::string& field) const;
   // Same for a vector field's magnitude (e.g. "U"); empty when a part lacks the file.
   std::vector<double> speed(double time, const std::string& field = "U") const;
 

@@ -96,7 +96,8 @@ std::string functionObjects(const Scene& s, double depth) {
         writeInterval   {0};
     }}
 
-    // Water volume of the whole domain [m3 for a depth of {2} m]: the volume balance.
+    // Water volume of the whole domain [m3 for a depth of {2} m] at every time step: the volume balance
+    // (foam_cases/balance.hpp), and the cross-check of series.csv at the output times.
     waterVolume
     {{
         type            volFieldValue;
@@ -106,11 +107,40 @@ std::string functionObjects(const Scene& s, double depth) {
         regionType      all;
         writeFields     false;
         log             false;
-        writeControl    adjustableRunTime;
-        writeInterval   {0};
+        writeControl    timeStep;
+        writeInterval   1;
+    }}
+
+    // Water leaving over the open top at every time step: the summed alpha flux that MULES advanced alpha with
+    // (m3/s, positive outward), integrated over time by the balance.
+    atmosphereOutflow
+    {{
+        type            surfaceFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        fields          ({4});
+        operation       sum;
+        regionType      patch;
+        name            {3};
+        writeFields     false;
+        log             false;
+        writeControl    timeStep;
+        writeInterval   1;
+    }}
+
+    // Smallest and largest alpha.water over all cells at every time step: boundedness in [0, 1].
+    alphaBounds
+    {{
+        type            fieldMinMax;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (alpha.water);
+        mode            component;  // the signed value (a scalar has one component)
+        location        false;
+        log             false;
+        writeControl    timeStep;
+        writeInterval   1;
     }}
 )",
-                              every, kWallPatch, num(depth));
+                              every, kWallPatch, num(depth), kTopPatch, kAlphaFlux);
   if (s.probes.reservoir)
     f += fmt::format(R"(
     // Water volume in the reservoir cell zone (cells whose centre lies in probes.reservoir): the overflow.

@@ -61,5 +61,7 @@ inline constexpr const char* kTopPatch = "atmosphere";
 inline constexpr const char* kEmptyPatch = "frontAndBack";
 inline constexpr const char* kReservoirZone = "reservoir";
 inline constexpr const char* kFluidSet = "fluid";
+// interFoam's flux of alpha.water through the faces (the one MULES advanced alpha with).
+inline constexpr const char* kAlphaFlux = "alphaPhi0.water";
 
 }  // namespace mpsv::foam

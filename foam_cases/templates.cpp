@@ -175,7 +175,10 @@ snGradSchemes
 }
 )";
 
-// The mesh is orthogonal by construction, so no non-orthogonal correctors.
+// The mesh is orthogonal by construction, so no non-orthogonal correctors. nLimiterIter 10 (the damBreak
+// tutorial has 3): MULES' limiter is iterated towards its bounded solution, and with 5 iterations alpha.water
+// undershot 0 by 2.1e-6 at the dam break's wall impact (10 cells per L) and by 1.1e-5 at max_co = max_alpha_co
+// = 5; with 10, -1.8e-10 and -6.7e-8 (foam_cases/README.md, "Bounded alpha and the water balance").
 const char* const kFvSolution = R"(solvers
 {
     "alpha.water.*"
@@ -185,7 +188,7 @@ const char* const kFvSolution = R"(solvers
         cAlpha          1;
 
         MULESCorr       yes;
-        nLimiterIter    5;
+        nLimiterIter    10;
 
         solver          smoothSolver;
         smoother        symGaussSeidel;

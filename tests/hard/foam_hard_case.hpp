@@ -1,0 +1,116 @@
+// interFoam's counterparts of the hard cases (issue 7): each runs `mpsverify foam` and asserts, from run.json,
+// that the run reached its end time, that alpha.water stayed in [0, 1] within 1e-6 at every time step
+// (alpha_bounds, OpenFOAM's fieldMinMax), and that the water volume balance holds within 0.5 % at every step
+// with the water that left over the open top counted (water_balance: V + Q = V0, foam_cases/balance.hpp),
+// while the outflow itself stays within what the case allows. Shared by tests/hard (label `hard`) and its fast
+// subset tests/foam/foam_hard_subset_test.cpp (label `foam`).
+#pragma once
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "tests/foam/foam_test_util.hpp"
+
+namespace mpsv::foamhard {
+namespace fs = std::filesystem;
+
+inline constexpr double kAlphaTolerance = 1e-6;  // issue 7: alpha in [0, 1] within 1e-6
+inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume within 0.5 %
+
+struct FoamHardCase {
+  std::string name;
+  std::string scene;  // file in scenes/
+  std::vector<std::string> sets;
+  // Water allowed to leave over the open top (the mesh ends at the top of the walls), as a fraction of V0.
+  double allowed_outflow_fraction = 0.0;
+};
+
+struct FoamHardResult {
+  int exit_status = -1;
+  std::string output;  // mpsverify's, for the failure message
+  fs::path dir;
+  nlohmann::json run;
+  bool ok() const { return exit_status == 0 && run.value("status", "") == "ok"; }
+};
+
+inline Scene loadCase(const FoamHardCase& c) {
+  std::vector<Override> overrides;
+  for (const auto& s : c.sets) overrides.push_back(parseOverride(s));
+  return loadScene(foamtest::sceneFile(c.scene), overrides);
+}
+
+inline FoamHardResult runFoamHardCase(const FoamHardCase& c) {
+  FoamHardResult r;
+  r.dir = foamtest::outputDir("hard/" + c.name);
+  std::string args;
+  for (const auto& s : c.sets) args += fmt::format(" --set '{}'", s);
+  const auto cmd = foamtest::runFoam(foamtest::sceneFile(c.scene), r.dir, args);
+  r.exit_status = cmd.status;
+  r.output = cmd.output;
+  if (fs::exists(r.dir / "run.json")) r.run = foamtest::readJson(r.dir / "run.json");
+  return r;
+}
+
+// One line per case in MPSV_TEST_OUTPUT/foam_hard_results.csv (the numbers the README reports).
+inline void record(const FoamHardCase& c, const FoamHardResult& r, const std::string& extra = "") {
+  const auto file = fs::path(MPSV_TEST_OUTPUT) / "foam_hard_results.csv";
+  fs::create_directories(file.parent_path());
+  const bool fresh = !fs::exists(file);
+  std::ofstream out(file, std::ios::app);
+  if (fresh)
+    out << "case,status,cells,steps,t_end,alpha_min,alpha_max_minus_1,balance_max_error,balance_final_error,"
+           "outflow_fraction,in_domain_change_max,wall_seconds,extra\n";
+  const auto& j = r.run;
+  const auto a = j.value("alpha_bounds", nlohmann::json::object());
+  const auto w = j.value("water_balance", nlohmann::json::object());
+  out << fmt::format("{},{},{},{},{},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.1f},{}\n", c.name,
+                     j.value("status", "none"), j.value("elements", 0), j.value("steps", 0L),
+                     j.value("time_reached", NAN), a.value("min", NAN), a.value("max", NAN) - 1.0,
+                     w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
+                     w.value("outflow_fraction", NAN), j.value("volume_balance_max", NAN),
+                     j.value("wall_seconds", NAN), extra);
+}
+
+// The assertions every interFoam hard case makes.
+inline void expectBoundedAndConserved(const FoamHardCase& c, const FoamHardResult& r) {
+  const Scene scene = loadCase(c);
+  const auto& j = r.run;
+  const auto a = j.value("alpha_bounds", nlohmann::json::object());
+  const auto w = j.value("water_balance", nlohmann::json::object());
+  std::printf("%s: %s, %d cells, %ld steps to t = %.6g s, %.1f s wall; alpha in [%.3e, 1 %+.3e] over %ld steps; "
+              "max |V + Q - V0| / V0 = %.3e (final %+.3e), outflow Q = %.3e V0 (allowed %.3g), in-domain change "
+              "%.3e\n",
+              c.name.c_str(), j.value("status", "no run.json").c_str(), j.value("elements", 0), j.value("steps", 0L),
+              j.value("time_reached", NAN), j.value("wall_seconds", NAN), a.value("min", NAN),
+              a.value("max", NAN) - 1.0, a.value("steps", 0L), w.value("max_relative_error", NAN),
+              w.value("final_relative_error", NAN), w.value("outflow_fraction", NAN), c.allowed_outflow_fraction,
+              j.value("volume_balance_max", NAN));
+  ASSERT_TRUE(r.ok()) << r.output;
+  EXPECT_NEAR(j["time_reached"].get<double>(), scene.time.end, 1e-9 * std::max(1.0, scene.time.end));
+  ASSERT_TRUE(j.contains("alpha_bounds")) << r.dir << ": run.json has no alpha_bounds";
+  ASSERT_TRUE(j.contains("water_balance")) << r.dir << ": run.json has no water_balance";
+  // Every step was checked (fieldMinMax and volFieldValue run once per step).
+  EXPECT_EQ(a["steps"].get<long>(), j["steps"].get<long>());
+  EXPECT_EQ(w["steps"].get<long>(), j["steps"].get<long>());
+  EXPECT_GE(a["min"].get<double>(), -kAlphaTolerance) << "at t = " << a["min_time"];
+  EXPECT_LE(a["max"].get<double>(), 1.0 + kAlphaTolerance) << "at t = " << a["max_time"];
+  EXPECT_LE(w["max_relative_error"].get<double>(), kVolumeTolerance);
+  EXPECT_LE(w["outflow_fraction"].get<double>(), c.allowed_outflow_fraction);
+  EXPECT_EQ(w["inflow_volume"].get<double>(), 0.0);  // inletOutlet lets only air in
+}
+
+inline void runAndExpect(const FoamHardCase& c) {
+  MPSV_REQUIRE_OPENFOAM();
+  const auto r = runFoamHardCase(c);
+  record(c, r);
+  expectBoundedAndConserved(c, r);
+}
+
+}  // namespace mpsv::foamhard
