@@ -12,8 +12,13 @@ namespace mpsv::foam {
 double AlphaBounds::overshoot() const { return std::max({0.0, -min, max - 1.0}); }
 
 nlohmann::json AlphaBounds::toJson() const {
-  return {{"min", min},           {"max", max},   {"min_time", min_time}, {"max_time", max_time},
-          {"overshoot", overshoot()}, {"steps", steps}, {"source", "postProcessing/alphaBounds (fieldMinMax, every step)"}};
+  return {{"min", min},
+          {"max", max},
+          {"min_time", min_time},
+          {"max_time", max_time},
+          {"overshoot", overshoot()},
+          {"steps", steps},
+          {"source", "postProcessing/alphaBounds (fieldMinMax, every step)"}};
 }
 
 std::optional<AlphaBounds> readAlphaBounds(const std::filesystem::path& case_dir) {

@@ -9,16 +9,15 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 namespace mpsv::foam {
 
 struct AlphaBounds {
-  double min = 0.0, max = 0.0;        // over every time step
+  double min = 0.0, max = 0.0;  // over every time step
   double min_time = 0.0, max_time = 0.0;
-  long steps = 0;                     // time steps checked
+  long steps = 0;  // time steps checked
   // max(-min, max - 1): how far alpha left [0, 1] (0 when it stayed inside).
   double overshoot() const;
   nlohmann::json toJson() const;
@@ -29,12 +28,12 @@ std::optional<AlphaBounds> readAlphaBounds(const std::filesystem::path& case_dir
 
 struct WaterBalance {
   // Per unit width [m2] (the function objects' m3 divided by the mesh depth).
-  double initial = 0.0;   // V(0), from the initial fields
+  double initial = 0.0;  // V(0), from the initial fields
   double final_volume = 0.0;
-  double outflow = 0.0;   // Q at the end: water that left through the atmosphere patch
-  double inflow = 0.0;    // steps with a net inflow, integrated (inletOutlet lets in air only: expect 0)
-  double max_error = 0.0;    // max over steps of |V + Q - V(0)| / V(0)
-  double final_error = 0.0;  // the same at the end (signed: negative is water lost unaccounted)
+  double outflow = 0.0;           // Q at the end: water that left through the atmosphere patch
+  double inflow = 0.0;            // steps with a net inflow, integrated (inletOutlet lets in air only: expect 0)
+  double max_error = 0.0;         // max over steps of |V + Q - V(0)| / V(0)
+  double final_error = 0.0;       // the same at the end (signed: negative is water lost unaccounted)
   double outflow_fraction = 0.0;  // Q(t_end) / V(0)
   long steps = 0;
   nlohmann::json toJson() const;

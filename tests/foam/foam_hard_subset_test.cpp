@@ -9,15 +9,18 @@ using foamhard::FoamHardCase;
 
 TEST(FoamHardSubset, DamBreakCoarseAtTheCourantExtremes) {
   foamhard::runAndExpect({"subset_foam_dam_break_10", "dam_break.toml", {"foam.cell=0.0146"}});
-  foamhard::runAndExpect({"subset_foam_dam_break_10_co0.05", "dam_break.toml",
+  foamhard::runAndExpect({"subset_foam_dam_break_10_co0.05",
+                          "dam_break.toml",
                           {"foam.cell=0.0146", "foam.max_co=0.05", "foam.max_alpha_co=0.05"}});
-  foamhard::runAndExpect({"subset_foam_dam_break_10_co5", "dam_break.toml",
+  foamhard::runAndExpect({"subset_foam_dam_break_10_co5",
+                          "dam_break.toml",
                           {"foam.cell=0.0146", "foam.max_co=5", "foam.max_alpha_co=5", "foam.max_delta_t=1"}});
 }
 
 // Impact on the right wall at 0.26 s and sloshing to 2 s.
 TEST(FoamHardSubset, DamBreakCoarseImpactAndSloshing) {
-  foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_2s", "dam_break.toml",
+  foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_2s",
+                          "dam_break.toml",
                           {"foam.cell=0.0146", "time.end=2.0", "time.snapshot=0.1"}});
 }
 
@@ -38,10 +41,13 @@ TEST(FoamHardSubset, StillWaterCoarse) {
   EXPECT_LT(speed, 0.01);
 }
 
-// The violent run-up over the crest, coarse (20 mm) and short (to 1.5 s: the overflow has begun and water leaves over the right wall).
+// The violent run-up over the crest, coarse (20 mm) and short (to 1.5 s: the overflow into the reservoir has
+// begun, and splashes leave over the top of the walls).
 TEST(FoamHardSubset, RunupOverTheCrestH020Coarse) {
-  foamhard::runAndExpect({"subset_foam_runup_crest_H0.20_20mm", "runup.toml",
-                          {"column.height=0.2", "foam.cell=0.02", "time.end=1.5"}, 0.01});
+  foamhard::runAndExpect({"subset_foam_runup_crest_H0.20_20mm",
+                          "runup.toml",
+                          {"column.height=0.2", "foam.cell=0.02", "time.end=1.5"},
+                          0.01});
 }
 
 // Still water over the staircase slope and in the pit, short (the hard case runs 10 s).

@@ -21,7 +21,7 @@
 namespace mpsv::foamhard {
 namespace fs = std::filesystem;
 
-inline constexpr double kAlphaTolerance = 1e-6;  // issue 7: alpha in [0, 1] within 1e-6
+inline constexpr double kAlphaTolerance = 1e-6;    // issue 7: alpha in [0, 1] within 1e-6
 inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume within 0.5 %
 
 struct FoamHardCase {
@@ -70,12 +70,11 @@ inline void record(const FoamHardCase& c, const FoamHardResult& r, const std::st
   const auto& j = r.run;
   const auto a = j.value("alpha_bounds", nlohmann::json::object());
   const auto w = j.value("water_balance", nlohmann::json::object());
-  out << fmt::format("{},{},{},{},{},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.1f},{}\n", c.name,
-                     j.value("status", "none"), j.value("elements", 0), j.value("steps", 0L),
-                     j.value("time_reached", NAN), a.value("min", NAN), a.value("max", NAN) - 1.0,
-                     w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
-                     w.value("outflow_fraction", NAN), j.value("volume_balance_max", NAN),
-                     j.value("wall_seconds", NAN), extra);
+  out << fmt::format(
+      "{},{},{},{},{},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.1f},{}\n", c.name, j.value("status", "none"),
+      j.value("elements", 0), j.value("steps", 0L), j.value("time_reached", NAN), a.value("min", NAN),
+      a.value("max", NAN) - 1.0, w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
+      w.value("outflow_fraction", NAN), j.value("volume_balance_max", NAN), j.value("wall_seconds", NAN), extra);
 }
 
 // The assertions every interFoam hard case makes.
@@ -84,14 +83,14 @@ inline void expectBoundedAndConserved(const FoamHardCase& c, const FoamHardResul
   const auto& j = r.run;
   const auto a = j.value("alpha_bounds", nlohmann::json::object());
   const auto w = j.value("water_balance", nlohmann::json::object());
-  std::printf("%s: %s, %d cells, %ld steps to t = %.6g s, %.1f s wall; alpha in [%.3e, 1 %+.3e] over %ld steps; "
-              "max |V + Q - V0| / V0 = %.3e (final %+.3e), outflow Q = %.3e V0 (allowed %.3g), in-domain change "
-              "%.3e\n",
-              c.name.c_str(), j.value("status", "no run.json").c_str(), j.value("elements", 0), j.value("steps", 0L),
-              j.value("time_reached", NAN), j.value("wall_seconds", NAN), a.value("min", NAN),
-              a.value("max", NAN) - 1.0, a.value("steps", 0L), w.value("max_relative_error", NAN),
-              w.value("final_relative_error", NAN), w.value("outflow_fraction", NAN), c.allowed_outflow_fraction,
-              j.value("volume_balance_max", NAN));
+  std::printf(
+      "%s: %s, %d cells, %ld steps to t = %.6g s, %.1f s wall; alpha in [%.3e, 1 %+.3e] over %ld steps; "
+      "max |V + Q - V0| / V0 = %.3e (final %+.3e), outflow Q = %.3e V0 (allowed %.3g), in-domain change "
+      "%.3e\n",
+      c.name.c_str(), j.value("status", "no run.json").c_str(), j.value("elements", 0), j.value("steps", 0L),
+      j.value("time_reached", NAN), j.value("wall_seconds", NAN), a.value("min", NAN), a.value("max", NAN) - 1.0,
+      a.value("steps", 0L), w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
+      w.value("outflow_fraction", NAN), c.allowed_outflow_fraction, j.value("volume_balance_max", NAN));
   ASSERT_TRUE(r.ok()) << r.output;
   EXPECT_NEAR(j["time_reached"].get<double>(), scene.time.end, 1e-9 * std::max(1.0, scene.time.end));
   ASSERT_TRUE(j.contains("alpha_bounds")) << r.dir << ": run.json has no alpha_bounds";

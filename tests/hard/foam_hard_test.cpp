@@ -44,8 +44,9 @@ TEST(FoamHard, DamBreakFine80CellsPerL) {
 
 // The time-step controls at 20 cells per L. 0.05 as the MPS case's smallest Courant number.
 TEST(FoamHard, DamBreakCourant005) {
-  foamhard::runAndExpect(
-      {"foam_dam_break_20_co0.05", "dam_break.toml", {"foam.cell=0.0073", "foam.max_co=0.05", "foam.max_alpha_co=0.05"}});
+  foamhard::runAndExpect({"foam_dam_break_20_co0.05",
+                          "dam_break.toml",
+                          {"foam.cell=0.0073", "foam.max_co=0.05", "foam.max_alpha_co=0.05"}});
 }
 
 // The largest values the scene parser accepts: foam.max_co and foam.max_alpha_co 5, foam.max_delta_t 1 s (else
@@ -59,9 +60,8 @@ TEST(FoamHard, DamBreakLargestCourant) {
 // The front hits the right wall at t = 0.26 s; then 10 s of sloshing, at 20 cells per L. The mesh ends at the
 // top of the walls (4L): nothing may leave.
 TEST(FoamHard, DamBreakImpactAndTenSecondsOfSloshing) {
-  foamhard::runAndExpect({"foam_dam_break_20_slosh_10s",
-                          "dam_break.toml",
-                          {"foam.cell=0.0073", "time.end=10.3", "time.snapshot=0.1"}});
+  foamhard::runAndExpect(
+      {"foam_dam_break_20_slosh_10s", "dam_break.toml", {"foam.cell=0.0073", "time.end=10.3", "time.snapshot=0.1"}});
 }
 
 // Still water 0.1 m deep for 10 s: the bed pressure within 2 % of hydrostatic (time-averaged over the last
@@ -74,9 +74,10 @@ TEST(FoamHard, StillWaterTenSeconds) {
   const Scene scene = foamhard::loadCase(c);
   const auto bed = foamhard::bedPressure(r.dir, scene, scene.time.end - 1.0);
   const double speed = foamhard::maxWaterSpeed(r.dir);
-  const std::string extra = fmt::format("bed pressure {:+.3f} % of hydrostatic ({} cells x {} snapshots); max |U| "
-                                        "in the water {:.3g} m/s",
-                                        100.0 * bed.relative_error, bed.cells, bed.times, speed);
+  const std::string extra = fmt::format(
+      "bed pressure {:+.3f} % of hydrostatic ({} cells x {} snapshots); max |U| "
+      "in the water {:.3g} m/s",
+      100.0 * bed.relative_error, bed.cells, bed.times, speed);
   std::printf("%s: %s\n", c.name.c_str(), extra.c_str());
   foamhard::record(c, r, extra);
   foamhard::expectBoundedAndConserved(c, r);
