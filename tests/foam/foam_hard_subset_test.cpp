@@ -17,11 +17,11 @@ TEST(FoamHardSubset, DamBreakCoarseAtTheCourantExtremes) {
                           {"foam.cell=0.0146", "foam.max_co=5", "foam.max_alpha_co=5", "foam.max_delta_t=1"}});
 }
 
-// Impact on the right wall at 0.26 s and sloshing to 2 s.
+// Impact on the right wall at 0.26 s and sloshing to 2 s, in the tall tank: nothing may leave.
 TEST(FoamHardSubset, DamBreakCoarseImpactAndSloshing) {
   foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_2s",
                           "dam_break.toml",
-                          {"foam.cell=0.0146", "time.end=2.0", "time.snapshot=0.1"}});
+                          {"foam.cell=0.0146", "time.end=2.0", "time.snapshot=0.1", foamhard::kTallTank}});
 }
 
 TEST(FoamHardSubset, StillWaterCoarse) {

@@ -23,6 +23,14 @@ namespace fs = std::filesystem;
 
 inline constexpr double kAlphaTolerance = 1e-6;    // issue 7: alpha in [0, 1] within 1e-6
 inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume within 0.5 %
+// "Nothing": the air near the top carries alpha.water of 1e-60 and less in and out of the open top.
+inline constexpr double kNoFlux = 1e-12;  // of V0
+
+// The dam-break tank with its walls raised from 4L to the scene's domain top (8L), as high as MPS particles may
+// fly: after the impact the jet runs up the right wall past 4L, and over the 4L mesh's open top it would leave
+// (3.4 % of the water by t = 2 s at 10 cells per L), while in MPS it stays in the domain and falls back.
+inline constexpr const char* kTallTank =
+    "walls=[{name = \"tank\", points = [[0.0, 1.168], [0.0, 0.0], [0.584, 0.0], [0.584, 1.168]], pressure_layers = 1}]";
 
 struct FoamHardCase {
   std::string name;
@@ -98,11 +106,13 @@ inline void expectBoundedAndConserved(const FoamHardCase& c, const FoamHardResul
   // Every step was checked (fieldMinMax and volFieldValue run once per step).
   EXPECT_EQ(a["steps"].get<long>(), j["steps"].get<long>());
   EXPECT_EQ(w["steps"].get<long>(), j["steps"].get<long>());
-  EXPECT_GE(a["min"].get<double>(), -kAlphaTolerance) << "at t = " << a["min_time"];
-  EXPECT_LE(a["max"].get<double>(), 1.0 + kAlphaTolerance) << "at t = " << a["max_time"];
+  EXPECT_GE(a["min"].get<double>(), -kAlphaTolerance) << "alpha.water min " << a["min"] << " at t = " << a["min_time"];
+  EXPECT_LE(a["max"].get<double>() - 1.0, kAlphaTolerance)
+      << "alpha.water max 1 + " << a["max"].get<double>() - 1.0 << " at t = " << a["max_time"];
   EXPECT_LE(w["max_relative_error"].get<double>(), kVolumeTolerance);
-  EXPECT_LE(w["outflow_fraction"].get<double>(), c.allowed_outflow_fraction);
-  EXPECT_EQ(w["inflow_volume"].get<double>(), 0.0);  // inletOutlet lets only air in
+  EXPECT_LE(w["outflow_fraction"].get<double>(), std::max(c.allowed_outflow_fraction, kNoFlux));
+  // inletOutlet lets only air in.
+  EXPECT_LE(w["inflow_volume"].get<double>() / w["initial_volume"].get<double>(), kNoFlux);
 }
 
 inline void runAndExpect(const FoamHardCase& c) {

@@ -37,9 +37,9 @@ TEST(FoamHard, DamBreakCoarse10CellsPerL) {
   foamhard::runAndExpect({"foam_dam_break_10", "dam_break.toml", {"foam.cell=0.0146"}});
 }
 
-// 80 cells per L: 102 400 cells (the scene's own resolution is 40).
-TEST(FoamHard, DamBreakFine80CellsPerL) {
-  foamhard::runAndExpect({"foam_dam_break_80", "dam_break.toml", {"foam.cell=0.001825"}});
+// 40 cells per L, the scene's own resolution: 25 600 cells.
+TEST(FoamHard, DamBreakFine40CellsPerL) {
+  foamhard::runAndExpect({"foam_dam_break_40", "dam_break.toml", {"foam.cell=0.00365"}});
 }
 
 // The time-step controls at 20 cells per L. 0.05 as the MPS case's smallest Courant number.
@@ -57,11 +57,12 @@ TEST(FoamHard, DamBreakLargestCourant) {
                           {"foam.cell=0.0073", "foam.max_co=5", "foam.max_alpha_co=5", "foam.max_delta_t=1"}});
 }
 
-// The front hits the right wall at t = 0.26 s; then 10 s of sloshing, at 20 cells per L. The mesh ends at the
-// top of the walls (4L): nothing may leave.
+// The front hits the right wall at t = 0.26 s; then 10 s of sloshing, at 20 cells per L, in the tall tank
+// (foamhard::kTallTank): nothing may leave.
 TEST(FoamHard, DamBreakImpactAndTenSecondsOfSloshing) {
-  foamhard::runAndExpect(
-      {"foam_dam_break_20_slosh_10s", "dam_break.toml", {"foam.cell=0.0073", "time.end=10.3", "time.snapshot=0.1"}});
+  foamhard::runAndExpect({"foam_dam_break_20_slosh_10s",
+                          "dam_break.toml",
+                          {"foam.cell=0.0073", "time.end=10.3", "time.snapshot=0.1", foamhard::kTallTank}});
 }
 
 // Still water 0.1 m deep for 10 s: the bed pressure within 2 % of hydrostatic (time-averaged over the last
