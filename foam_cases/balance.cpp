@@ -43,6 +43,7 @@ nlohmann::json WaterBalance::toJson() const {
           {"inflow_volume", inflow},
           {"outflow_fraction", outflow_fraction},
           {"max_relative_error", max_error},
+          {"max_in_mesh_change", max_change},
           {"final_relative_error", final_error},
           {"steps", steps},
           {"definition",
@@ -74,6 +75,7 @@ std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_d
     b.max_error = std::max(b.max_error, std::abs(err) / initial_volume);
     b.final_error = err / initial_volume;
     b.final_volume = v / depth;
+    b.max_change = std::max(b.max_change, std::abs(v / depth - initial_volume) / initial_volume);
     ++b.steps;
   }
   b.outflow = out / depth;

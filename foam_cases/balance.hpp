@@ -35,6 +35,7 @@ struct WaterBalance {
   double max_error = 0.0;         // max over steps of |V + Q - V(0)| / V(0)
   double final_error = 0.0;       // the same at the end (signed: negative is water lost unaccounted)
   double outflow_fraction = 0.0;  // Q(t_end) / V(0)
+  double max_change = 0.0;        // max over steps of |V - V(0)| / V(0): the water in the mesh alone
   long steps = 0;
   nlohmann::json toJson() const;
 };

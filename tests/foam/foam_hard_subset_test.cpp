@@ -44,10 +44,8 @@ TEST(FoamHardSubset, StillWaterCoarse) {
 // The violent run-up over the crest, coarse (20 mm) and short (to 1.5 s: the overflow into the reservoir has
 // begun, and splashes leave over the top of the walls).
 TEST(FoamHardSubset, RunupOverTheCrestH020Coarse) {
-  foamhard::runAndExpect({"subset_foam_runup_crest_H0.20_20mm",
-                          "runup.toml",
-                          {"column.height=0.2", "foam.cell=0.02", "time.end=1.5"},
-                          0.01});
+  foamhard::runAndExpect(
+      {"subset_foam_runup_crest_H0.20_20mm", "runup.toml", {"column.height=0.2", "foam.cell=0.02", "time.end=1.5"}});
 }
 
 // Still water over the staircase slope and in the pit, short (the hard case runs 10 s).

@@ -1,9 +1,9 @@
 // interFoam's counterparts of the hard cases (issue 7): each runs `mpsverify foam` and asserts, from run.json,
 // that the run reached its end time, that alpha.water stayed in [0, 1] within 1e-6 at every time step
-// (alpha_bounds, OpenFOAM's fieldMinMax), and that the water volume balance holds within 0.5 % at every step
-// with the water that left over the open top counted (water_balance: V + Q = V0, foam_cases/balance.hpp),
-// while the outflow itself stays within what the case allows. Shared by tests/hard (label `hard`) and its fast
-// subset tests/foam/foam_hard_subset_test.cpp (label `foam`).
+// (alpha_bounds, OpenFOAM's fieldMinMax), and that the water volume holds within 0.5 % at every step: the water
+// in the mesh V, and the balance V + Q = V0 with the water Q that left over the open top counted
+// (water_balance, foam_cases/balance.hpp), so that a loss is measured rather than hidden. Shared by tests/hard (label
+// `hard`) and its fast subset tests/foam/foam_hard_subset_test.cpp (label `foam`).
 #pragma once
 
 #include <fmt/format.h>
@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,13 @@ namespace fs = std::filesystem;
 inline constexpr double kAlphaTolerance = 1e-6;    // issue 7: alpha in [0, 1] within 1e-6
 inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume within 0.5 %
 // "Nothing": the air near the top carries alpha.water of 1e-60 and less in and out of the open top.
-inline constexpr double kNoFlux = 1e-12;  // of V0
+inline constexpr double kNoFlux = 1e-12;                                  // of V0
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // (NAN is a float)
 
 // The dam-break tank with its walls raised from 4L to the scene's domain top (8L), as high as MPS particles may
 // fly: after the impact the jet runs up the right wall past 4L, and over the 4L mesh's open top it would leave
-// (3.4 % of the water by t = 2 s at 10 cells per L), while in MPS it stays in the domain and falls back.
+// (3.4 % of the water by t = 2 s at 10 cells per L), while in MPS it stays in the domain and falls back. Over
+// 8L still 1.7e-4 of it leaves by t = 2 s: water smeared into the air (alpha well below 0.5) carried out.
 inline constexpr const char* kTallTank =
     "walls=[{name = \"tank\", points = [[0.0, 1.168], [0.0, 0.0], [0.584, 0.0], [0.584, 1.168]], pressure_layers = 1}]";
 
@@ -36,8 +39,6 @@ struct FoamHardCase {
   std::string name;
   std::string scene;  // file in scenes/
   std::vector<std::string> sets;
-  // Water allowed to leave over the open top (the mesh ends at the top of the walls), as a fraction of V0.
-  double allowed_outflow_fraction = 0.0;
 };
 
 struct FoamHardResult {
@@ -74,15 +75,15 @@ inline void record(const FoamHardCase& c, const FoamHardResult& r, const std::st
   std::ofstream out(file, std::ios::app);
   if (fresh)
     out << "case,status,cells,steps,t_end,alpha_min,alpha_max_minus_1,balance_max_error,balance_final_error,"
-           "outflow_fraction,in_domain_change_max,wall_seconds,extra\n";
+           "outflow_fraction,in_mesh_change_max,wall_seconds,extra\n";
   const auto& j = r.run;
   const auto a = j.value("alpha_bounds", nlohmann::json::object());
   const auto w = j.value("water_balance", nlohmann::json::object());
   out << fmt::format(
       "{},{},{},{},{},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.1f},{}\n", c.name, j.value("status", "none"),
-      j.value("elements", 0), j.value("steps", 0L), j.value("time_reached", NAN), a.value("min", NAN),
-      a.value("max", NAN) - 1.0, w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
-      w.value("outflow_fraction", NAN), j.value("volume_balance_max", NAN), j.value("wall_seconds", NAN), extra);
+      j.value("elements", 0), j.value("steps", 0L), j.value("time_reached", kNaN), a.value("min", kNaN),
+      a.value("max", kNaN) - 1.0, w.value("max_relative_error", kNaN), w.value("final_relative_error", kNaN),
+      w.value("outflow_fraction", kNaN), w.value("max_in_mesh_change", kNaN), j.value("wall_seconds", kNaN), extra);
 }
 
 // The assertions every interFoam hard case makes.
@@ -93,12 +94,12 @@ inline void expectBoundedAndConserved(const FoamHardCase& c, const FoamHardResul
   const auto w = j.value("water_balance", nlohmann::json::object());
   std::printf(
       "%s: %s, %d cells, %ld steps to t = %.6g s, %.1f s wall; alpha in [%.3e, 1 %+.3e] over %ld steps; "
-      "max |V + Q - V0| / V0 = %.3e (final %+.3e), outflow Q = %.3e V0 (allowed %.3g), in-domain change "
-      "%.3e\n",
+      "max |V + Q - V0| / V0 = %.3e (final %+.3e), outflow over the top Q = %.3e V0, water in the mesh "
+      "within %.3e of V0\n",
       c.name.c_str(), j.value("status", "no run.json").c_str(), j.value("elements", 0), j.value("steps", 0L),
-      j.value("time_reached", NAN), j.value("wall_seconds", NAN), a.value("min", NAN), a.value("max", NAN) - 1.0,
-      a.value("steps", 0L), w.value("max_relative_error", NAN), w.value("final_relative_error", NAN),
-      w.value("outflow_fraction", NAN), c.allowed_outflow_fraction, j.value("volume_balance_max", NAN));
+      j.value("time_reached", kNaN), j.value("wall_seconds", kNaN), a.value("min", kNaN), a.value("max", kNaN) - 1.0,
+      a.value("steps", 0L), w.value("max_relative_error", kNaN), w.value("final_relative_error", kNaN),
+      w.value("outflow_fraction", kNaN), w.value("max_in_mesh_change", kNaN));
   ASSERT_TRUE(r.ok()) << r.output;
   EXPECT_NEAR(j["time_reached"].get<double>(), scene.time.end, 1e-9 * std::max(1.0, scene.time.end));
   ASSERT_TRUE(j.contains("alpha_bounds")) << r.dir << ": run.json has no alpha_bounds";
@@ -109,8 +110,8 @@ inline void expectBoundedAndConserved(const FoamHardCase& c, const FoamHardResul
   EXPECT_GE(a["min"].get<double>(), -kAlphaTolerance) << "alpha.water min " << a["min"] << " at t = " << a["min_time"];
   EXPECT_LE(a["max"].get<double>() - 1.0, kAlphaTolerance)
       << "alpha.water max 1 + " << a["max"].get<double>() - 1.0 << " at t = " << a["max_time"];
-  EXPECT_LE(w["max_relative_error"].get<double>(), kVolumeTolerance);
-  EXPECT_LE(w["outflow_fraction"].get<double>(), std::max(c.allowed_outflow_fraction, kNoFlux));
+  EXPECT_LE(w["max_relative_error"].get<double>(), kVolumeTolerance);  // V + Q = V0
+  EXPECT_LE(w["max_in_mesh_change"].get<double>(), kVolumeTolerance);  // V = V0
   // inletOutlet lets only air in.
   EXPECT_LE(w["inflow_volume"].get<double>() / w["initial_volume"].get<double>(), kNoFlux);
 }

@@ -22,15 +22,15 @@ std::vector<std::string> mixtureColumn(double height, double gamma) {
 
 }  // namespace
 
-// The run-up H = 0.20 m with half the column sand, to 4 s, as a mixture of density 1825 kg/m3. Splashes may
-// leave over the walls' top: at most 1 % of the water, as the MPS case allows.
+// The run-up H = 0.20 m with half the column sand, to 4 s, as a mixture of density 1825 kg/m3 (10 mm cells).
+// Splashes that leave over the top of the walls count against the 0.5 %.
 TEST(FoamHard, RunupSandMixtureH020Gamma05) {
-  foamhard::runAndExpect({"foam_runup_sand_mixture_H0.20_gamma0.5", "runup_sand.toml", mixtureColumn(0.20, 0.5), 0.01});
+  foamhard::runAndExpect({"foam_runup_sand_mixture_H0.20_gamma0.5", "runup_sand.toml", mixtureColumn(0.20, 0.5)});
 }
 
 // Water running up the 1/10 staircase slope and over its crest into the reservoir: H = 0.20 m, 10 mm cells, 4 s.
 TEST(FoamHard, RunupOverTheCrestH020) {
-  foamhard::runAndExpect({"foam_runup_crest_H0.20", "runup.toml", {"column.height=0.2", "foam.cell=0.01"}, 0.01});
+  foamhard::runAndExpect({"foam_runup_crest_H0.20", "runup.toml", {"column.height=0.2", "foam.cell=0.01"}});
 }
 
 TEST(FoamHard, DamBreakCoarse10CellsPerL) {
