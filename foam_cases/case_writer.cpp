@@ -162,6 +162,14 @@ std::string functionObjects(const Scene& s, double depth) {
   return f;
 }
 
+// MULES limiter iterations for an interface Courant number, measured on the dam break (alpha.water's excursion
+// from [0, 1] over the run): at max_alpha_co = 0.5 (10 cells per L) 5 iterations left -2.1e-6 at the wall
+// impact and 10 left -1.8e-10; at max_co = max_alpha_co = 5 (20 cells per L) 10 left 1 + 5.8e-6 and 20 left
+// 1 + 4e-8 (foam_cases/README.md, "Bounded alpha and the water balance").
+int limiterIterations(double max_alpha_co) {
+  return std::max(10, 4 * static_cast<int>(std::ceil(max_alpha_co - 1e-9)));
+}
+
 std::string point3(double x, double y, double z) { return fmt::format("({} {} {})", num(x), num(y), num(z)); }
 
 }  // namespace
@@ -386,7 +394,8 @@ regions
                                            {"MAX_DT", num(s.foam.max_delta_t)},
                                            {"FUNCTIONS", functionObjects(s, g.depth)}}));
   writeDict(dir, "system", "fvSchemes", "dictionary", templates::kFvSchemes);
-  writeDict(dir, "system", "fvSolution", "dictionary", templates::kFvSolution);
+  writeDict(dir, "system", "fvSolution", "dictionary",
+            fill(templates::kFvSolution, {{"LIMITER_ITER", std::to_string(limiterIterations(s.foam.max_alpha_co))}}));
   writeDict(dir, "system", "decomposeParDict", "dictionary",
             fill(templates::kDecomposeParDict, {{"N", std::to_string(std::max(1, options.processes))}}));
   return plan;

@@ -175,10 +175,9 @@ snGradSchemes
 }
 )";
 
-// The mesh is orthogonal by construction, so no non-orthogonal correctors. nLimiterIter 10 (the damBreak
-// tutorial has 3): MULES' limiter is iterated towards its bounded solution, and with 5 iterations alpha.water
-// undershot 0 by 2.1e-6 at the dam break's wall impact (10 cells per L) and by 1.1e-5 at max_co = max_alpha_co
-// = 5; with 10, -1.8e-10 and -6.7e-8. p_rgh to 1e-9 (the tutorial: 1e-7): in water at rest alpha.water grew
+// The mesh is orthogonal by construction, so no non-orthogonal correctors. @LIMITER_ITER@ (nLimiterIter; the
+// damBreak tutorial has 3) is set by the case writer from max_alpha_co: MULES' limiter is iterated towards its
+// bounded solution, and the more so the larger the interface Courant number. p_rgh to 1e-9 (the tutorial: 1e-7): in water at rest alpha.water grew
 // above 1 step by step (by -alpha div(phi) dt, the pressure solve's continuity error), to 1 + 2.6e-6 after 2 s
 // in the still-water tank; at 1e-9 it stays 1 to 8 digits (foam_cases/README.md, "Bounded alpha").
 const char* const kFvSolution = R"(solvers
@@ -190,7 +189,7 @@ const char* const kFvSolution = R"(solvers
         cAlpha          1;
 
         MULESCorr       yes;
-        nLimiterIter    10;
+        nLimiterIter    @LIMITER_ITER@;
 
         solver          smoothSolver;
         smoother        symGaussSeidel;
