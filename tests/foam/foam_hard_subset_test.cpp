@@ -32,8 +32,9 @@ TEST(FoamHardSubset, StillWaterCoarse) {
   const Scene scene = foamhard::loadCase(c);
   const auto bed = foamhard::bedPressure(r.dir, scene, scene.time.end - 1.0);
   const double speed = foamhard::maxWaterSpeed(r.dir);
-  std::printf("%s: bed pressure %+.3f %% of hydrostatic (%d cells x %d snapshots); max |U| in the water %.3g m/s\n",
-              c.name.c_str(), 100.0 * bed.relative_error, bed.cells, bed.times, speed);
+  std::printf(
+      "%s: bed pressure %+.2e relative to hydrostatic (%d cells x %d snapshots); max |U| in the water %.3g m/s\n",
+      c.name.c_str(), bed.relative_error, bed.cells, bed.times, speed);
   foamhard::record(c, r);
   foamhard::expectBoundedAndConserved(c, r);
   EXPECT_GE(bed.times, 10);

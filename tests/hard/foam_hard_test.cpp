@@ -76,9 +76,9 @@ TEST(FoamHard, StillWaterTenSeconds) {
   const auto bed = foamhard::bedPressure(r.dir, scene, scene.time.end - 1.0);
   const double speed = foamhard::maxWaterSpeed(r.dir);
   const std::string extra = fmt::format(
-      "bed pressure {:+.3f} % of hydrostatic ({} cells x {} snapshots); max |U| "
+      "bed pressure {:+.2e} relative to hydrostatic ({} cells x {} snapshots); max |U| "
       "in the water {:.3g} m/s",
-      100.0 * bed.relative_error, bed.cells, bed.times, speed);
+      bed.relative_error, bed.cells, bed.times, speed);
   std::printf("%s: %s\n", c.name.c_str(), extra.c_str());
   foamhard::record(c, r, extra);
   foamhard::expectBoundedAndConserved(c, r);
