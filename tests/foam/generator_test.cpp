@@ -125,6 +125,11 @@ TEST(FoamGenerator, WritesACompleteCase) {
   EXPECT_NE(control.find("writeFormat     ascii;"), std::string::npos);
   EXPECT_NE(control.find("fieldExtents"), std::string::npos);
   EXPECT_NE(control.find("reservoirVolume"), std::string::npos);
+  // The every-step checks of issue 7: alpha bounds, the water volume and the outflow over the open top.
+  EXPECT_NE(control.find("alphaBounds"), std::string::npos);
+  EXPECT_NE(control.find("fields          (alphaPhi0.water);"), std::string::npos) << control;
+  EXPECT_NE(control.find("name            atmosphere;"), std::string::npos);
+  EXPECT_NE(slurp(dir / "system/fvSolution").find("nLimiterIter    10;"), std::string::npos);
   const std::string fields = slurp(dir / "system/setFieldsDict");
   EXPECT_NE(fields.find("box (0 0 -0.01) (0.4 0.1 0.02);"), std::string::npos) << fields;
   const std::string zones = slurp(dir / "system/topoSetDict.zones");
@@ -161,3 +166,13 @@ TEST(FoamGenerator, TemplatePlaceholdersMustAllBeFilled) {
 }
 
 }  // namespace
+
+// More MULES limiter iterations at a large interface Courant number (at 5, 10 left alpha 5.8e-6 above 1).
+TEST(FoamGenerator, LimiterIterationsGrowWithTheInterfaceCourantNumber) {
+  const auto s = scene("dam_break.toml", {{"foam.cell", "0.0146"}, {"foam.max_co", "5"}, {"foam.max_alpha_co", "5"}});
+  const fs::path dir = foamtest::outputDir("generator_limiter");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  foam::writeCase(s, dir);
+  EXPECT_NE(slurp(dir / "system/fvSolution").find("nLimiterIter    20;"), std::string::npos);
+}
