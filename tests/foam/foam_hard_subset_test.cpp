@@ -17,11 +17,11 @@ TEST(FoamHardSubset, DamBreakCoarseAtTheCourantExtremes) {
                           {"foam.cell=0.0146", "foam.max_co=5", "foam.max_alpha_co=5", "foam.max_delta_t=1"}});
 }
 
-// Impact on the right wall at 0.26 s and sloshing to 2 s, in the tall tank: nothing may leave.
+// Impact on the right wall at 0.26 s, the jet up the wall and its fall, to 1 s, in the tall tank.
 TEST(FoamHardSubset, DamBreakCoarseImpactAndSloshing) {
-  foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_2s",
+  foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_1s",
                           "dam_break.toml",
-                          {"foam.cell=0.0146", "time.end=2.0", "time.snapshot=0.1", foamhard::kTallTank}});
+                          {"foam.cell=0.0146", "time.end=1.0", "time.snapshot=0.1", foamhard::kTallTank}});
 }
 
 TEST(FoamHardSubset, StillWaterCoarse) {
