@@ -96,7 +96,8 @@ std::string functionObjects(const Scene& s, double depth) {
         writeInterval   {0};
     }}
 
-    // Water volume of the whole domain [m3 for a depth of {2} m]: the volume balance.
+    // Water volume of the whole domain [m3 for a depth of {2} m] at every time step: the volume balance
+    // (foam_cases/balance.hpp), and the cross-check of series.csv at the output times.
     waterVolume
     {{
         type            volFieldValue;
@@ -106,11 +107,40 @@ std::string functionObjects(const Scene& s, double depth) {
         regionType      all;
         writeFields     false;
         log             false;
-        writeControl    adjustableRunTime;
-        writeInterval   {0};
+        writeControl    timeStep;
+        writeInterval   1;
+    }}
+
+    // Water leaving over the open top at every time step: the summed alpha flux that MULES advanced alpha with
+    // (m3/s, positive outward), integrated over time by the balance.
+    atmosphereOutflow
+    {{
+        type            surfaceFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        fields          ({4});
+        operation       sum;
+        regionType      patch;
+        name            {3};
+        writeFields     false;
+        log             false;
+        writeControl    timeStep;
+        writeInterval   1;
+    }}
+
+    // Smallest and largest alpha.water over all cells at every time step: boundedness in [0, 1].
+    alphaBounds
+    {{
+        type            fieldMinMax;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (alpha.water);
+        mode            component;  // the signed value (a scalar has one component)
+        location        false;
+        log             false;
+        writeControl    timeStep;
+        writeInterval   1;
     }}
 )",
-                              every, kWallPatch, num(depth));
+                              every, kWallPatch, num(depth), kTopPatch, kAlphaFlux);
   if (s.probes.reservoir)
     f += fmt::format(R"(
     // Water volume in the reservoir cell zone (cells whose centre lies in probes.reservoir): the overflow.
@@ -130,6 +160,14 @@ std::string functionObjects(const Scene& s, double depth) {
 )",
                      every, kReservoirZone);
   return f;
+}
+
+// MULES limiter iterations for an interface Courant number, measured on the dam break (alpha.water's excursion
+// from [0, 1] over the run): at max_alpha_co = 0.5 (10 cells per L) 5 iterations left -2.1e-6 at the wall
+// impact and 10 left -1.8e-10; at max_co = max_alpha_co = 5 (20 cells per L) 10 left 1 + 5.8e-6 and 20 left
+// 1 + 4e-8 (foam_cases/README.md, "Bounded alpha and the water balance").
+int limiterIterations(double max_alpha_co) {
+  return std::max(10, 4 * static_cast<int>(std::ceil(max_alpha_co - 1e-9)));
 }
 
 std::string point3(double x, double y, double z) { return fmt::format("({} {} {})", num(x), num(y), num(z)); }
@@ -356,7 +394,8 @@ regions
                                            {"MAX_DT", num(s.foam.max_delta_t)},
                                            {"FUNCTIONS", functionObjects(s, g.depth)}}));
   writeDict(dir, "system", "fvSchemes", "dictionary", templates::kFvSchemes);
-  writeDict(dir, "system", "fvSolution", "dictionary", templates::kFvSolution);
+  writeDict(dir, "system", "fvSolution", "dictionary",
+            fill(templates::kFvSolution, {{"LIMITER_ITER", std::to_string(limiterIterations(s.foam.max_alpha_co))}}));
   writeDict(dir, "system", "decomposeParDict", "dictionary",
             fill(templates::kDecomposeParDict, {{"N", std::to_string(std::max(1, options.processes))}}));
   return plan;

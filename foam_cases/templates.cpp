@@ -175,7 +175,11 @@ snGradSchemes
 }
 )";
 
-// The mesh is orthogonal by construction, so no non-orthogonal correctors.
+// The mesh is orthogonal by construction, so no non-orthogonal correctors. @LIMITER_ITER@ (nLimiterIter; the
+// damBreak tutorial has 3) is set by the case writer from max_alpha_co: MULES' limiter is iterated towards its
+// bounded solution, and the more so the larger the interface Courant number. p_rgh to 1e-9 (the tutorial: 1e-7): in water at rest alpha.water grew
+// above 1 step by step (by -alpha div(phi) dt, the pressure solve's continuity error), to 1 + 2.6e-6 after 2 s
+// in the still-water tank; at 1e-9 it stays 1 to 8 digits (foam_cases/README.md, "Bounded alpha").
 const char* const kFvSolution = R"(solvers
 {
     "alpha.water.*"
@@ -185,7 +189,7 @@ const char* const kFvSolution = R"(solvers
         cAlpha          1;
 
         MULESCorr       yes;
-        nLimiterIter    5;
+        nLimiterIter    @LIMITER_ITER@;
 
         solver          smoothSolver;
         smoother        symGaussSeidel;
@@ -205,7 +209,7 @@ const char* const kFvSolution = R"(solvers
     {
         solver          PCG;
         preconditioner  DIC;
-        tolerance       1e-07;
+        tolerance       1e-09;
         relTol          0.05;
     }
 
