@@ -14,6 +14,7 @@ import argparse
 import base64
 import csv
 import html
+import json
 import math
 import os
 import re
@@ -42,9 +43,32 @@ def read_series(path):
     return {name: np.array([float(r[k]) for r in rows[1:]]) for k, name in enumerate(rows[0])}
 
 
-def run_dir(sweep_dir, row, keys):
+def run_name(row, keys):
     # The sweep names a run by the last component of each varied key (app/cmd_sweep.cpp).
-    return os.path.join(sweep_dir, "runs", "_".join("%s=%s" % (k.split(".")[-1], row[k]) for k in keys))
+    return "_".join("%s=%s" % (k.split(".")[-1], row[k]) for k in keys)
+
+
+def failure_of(sweep_dir, name):
+    """(reason, time of failure or None) of a run that did not complete: the solver's own words from run.json
+    (MPS: 'failure', the step, particle and speed) or else the last error line of the sweep's log (interFoam, a
+    run stopped by a signal, a run that never started)."""
+    run_json = os.path.join(sweep_dir, "runs", name, "run.json")
+    if os.path.exists(run_json):
+        try:
+            with open(run_json) as f:
+                run = json.load(f)
+            if run.get("failure"):
+                return "%s: %s" % (run.get("status", "failed"), run["failure"]), run.get("end_time")
+        except (OSError, ValueError):
+            pass
+    log = os.path.join(sweep_dir, "logs", name + ".log")
+    if os.path.exists(log):
+        lines = [line.strip() for line in open(log, errors="replace") if line.strip()]
+        errors = [line for line in lines if line.lower().startswith("error") or "[error]" in line]
+        if errors or lines:
+            return (errors or lines)[-1][:400], None
+        return "the log %s is empty (the run did not start or was killed at once)" % log, None
+    return "no run.json and no log: the run was never started (interrupted sweep?)", None
 
 
 def load_sweep(sweep_dir, width):
@@ -58,7 +82,11 @@ def load_sweep(sweep_dir, width):
     for r in rows:
         h = float(r["column.height"])
         g = float(r.get("column.sand_fraction", "0") or 0)
-        rec = {"status": r["status"], "dir": run_dir(sweep_dir, r, keys), "H": h, "gamma": g}
+        name = run_name(r, keys)
+        rec = {"status": r["status"], "dir": os.path.join(sweep_dir, "runs", name), "H": h, "gamma": g,
+               "q0": width * h}
+        if r["status"] != "completed":
+            rec["reason"], rec["failed_at"] = failure_of(sweep_dir, name)
         if r["status"] == "completed":
             q, qs = float(r["overflow_volume"]), float(r["overflow_sand_volume"])
             v0, v1 = float(r["initial_fluid_volume"]), float(r["fluid_volume"])
@@ -92,28 +120,44 @@ def finish(fig, ax, title, path, legend=True):
     plt.close(fig)
 
 
-def figure_snapshots(sweep, h, gammas, times, path, label):
-    runs = [sweep.get((h, g)) for g in gammas]
-    if any(r is None or r["status"] != "completed" for r in runs):
+def figure_snapshots(sweep_all, h, gammas, times, path, label):
+    """Snapshots of the runs (H, gamma) for gamma in gammas; a run that failed shows its snapshots up to the
+    failure and, after it, a panel that says when and why it failed. False when a run or every snapshot is absent."""
+    runs = [sweep_all.get((h, g)) for g in gammas]
+    if any(r is None for r in runs):
         return False
-    walls = meshio.read(os.path.join(runs[0]["dir"], "snapshots", "walls.vtu"))
+    walls_files = [os.path.join(r["dir"], "snapshots", "walls.vtu") for r in runs]
+    walls_files = [f for f in walls_files if os.path.exists(f)]
+    if not walls_files:
+        return False
+    walls = meshio.read(walls_files[0])
     fig, axes = plt.subplots(len(times), len(gammas), figsize=(6.2 * len(gammas), 1.55 * len(times)), squeeze=False)
     for col, (g, run) in enumerate(zip(gammas, runs)):
-        pvd = open(os.path.join(run["dir"], "particles.pvd")).read()
+        pvd_path = os.path.join(run["dir"], "particles.pvd")
+        pvd = open(pvd_path).read() if os.path.exists(pvd_path) else ""
         snaps = [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+        failed = run["status"] != "completed"
         for row, t in enumerate(times):
             ax = axes[row][col]
+            ax.set_xlim(-0.02, 1.52)
+            ax.set_ylim(-0.22, 0.25)
+            ax.set_aspect("equal")
+            ax.tick_params(labelsize=6)
+            ax.scatter(walls.points[:, 0], walls.points[:, 1], c="0.6", s=0.3, linewidths=0)
+            last = max((ts for ts, _ in snaps), default=None)
+            if failed and (last is None or t > last + 0.05):
+                ax.text(0.75, 0.02, "run FAILED%s:\n%s" % (
+                    " at t = %.3f s" % run["failed_at"] if run.get("failed_at") is not None else "",
+                    "\n".join(wrap_text(run.get("reason", ""), 110)[:3])),
+                        ha="center", va="center", fontsize=5.5, color="red")
+                ax.set_title("gamma = %.1f, t = %.2f s: no state (failed)" % (g, t), fontsize=8, color="red")
+                continue
             ts, f = min(snaps, key=lambda s: abs(s[0] - t))
             m = meshio.read(os.path.join(run["dir"], f))
             sand = m.point_data["material"].astype(int) == 1
-            ax.scatter(walls.points[:, 0], walls.points[:, 1], c="0.6", s=0.3, linewidths=0)
             ax.scatter(m.points[~sand, 0], m.points[~sand, 1], c=WATER, s=0.5, linewidths=0)
             ax.scatter(m.points[sand, 0], m.points[sand, 1], c=SAND, s=1.2, linewidths=0)
-            ax.set_aspect("equal")
-            ax.set_xlim(-0.02, 1.52)
-            ax.set_ylim(-0.22, 0.25)
-            ax.tick_params(labelsize=6)
-            ax.set_title("gamma = %.1f, t = %.2f s" % (g, ts), fontsize=8)
+            ax.set_title("gamma = %.1f, t = %.2f s%s" % (g, ts, " (run failed later)" if failed else ""), fontsize=8)
     fig.suptitle("%s, H = %.2f m: water (blue), sand (brown), walls (grey)" % (label, h), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
@@ -121,12 +165,47 @@ def figure_snapshots(sweep, h, gammas, times, path, label):
     return True
 
 
-def figure_q(mps, drag, foam, mixture, path):
+def wrap_text(text, width):
+    words, lines, line = text.split(), [], ""
+    for w in words:
+        if line and len(line) + 1 + len(w) > width:
+            lines.append(line)
+            line = w
+        else:
+            line = (line + " " + w).strip()
+    return lines + ([line] if line else [])
+
+
+def mark_failed(ax, failed, colour_of, label):
+    """Failed runs as red-edged crosses on the gamma axis (they have no final q), one legend entry per H."""
+    for h in sorted({k[0] for k in failed}):
+        gs = sorted(g for (hh, g) in failed if hh == h)
+        ax.plot(gs, [0.0] * len(gs), "x", ms=10, mew=2.2, color=colour_of(h), clip_on=False, zorder=5,
+                label="%s H = %.2f m FAILED (no q)" % (label, h))
+
+
+def failed_of(sweep_all):
+    return {k: v for k, v in (sweep_all or {}).items() if v["status"] != "completed"}
+
+
+def colour_function(heights):
+    hs = sorted(heights)
+    return lambda h: H_COLOURS[hs.index(h) % len(H_COLOURS)] if h in hs else "k"
+
+
+def figure_q(mps, drag, foam, mixture, failed, path):
+    """failed: {label: {(H, gamma): record}} of the runs that did not complete."""
     fig, ax = plt.subplots(figsize=(7.0, 5.8))
-    for k, h in enumerate(heights_of(mps)):
-        c = H_COLOURS[k % len(H_COLOURS)]
+    all_h = sorted(set(heights_of(mps)) | {k[0] for f in failed.values() for k in f} | {k[0] for k in foam}
+                   | {k[0] for k in mixture})
+    colour_of = colour_function(all_h)
+    for label, recs in failed.items():
+        mark_failed(ax, recs, colour_of, label)
+    for h in all_h:
+        c = colour_of(h)
         gs = gammas_of(mps, h)
-        ax.plot(gs, [mps[(h, g)]["q_rel"] for g in gs], "o-", color=c, label="MPS H = %.2f m" % h)
+        if gs:
+            ax.plot(gs, [mps[(h, g)]["q_rel"] for g in gs], "o-", color=c, label="MPS H = %.2f m" % h)
         if drag:
             gd = gammas_of(drag, h)
             if gd:
@@ -151,11 +230,15 @@ def figure_q(mps, drag, foam, mixture, path):
     plt.close(fig)
 
 
-def figure_gamma_prime(mps, drag, path):
+def figure_gamma_prime(mps, drag, failed, path):
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ax.plot([0, 0.5], [0, 0.5], color="0.5", lw=0.8, label="gamma' = gamma")
-    for k, h in enumerate(heights_of(mps)):
-        c = H_COLOURS[k % len(H_COLOURS)]
+    all_h = sorted(set(heights_of(mps)) | {k[0] for f in failed.values() for k in f})
+    colour_of = colour_function(all_h)
+    for label, recs in failed.items():
+        mark_failed(ax, {k: v for k, v in recs.items() if k[1] > 0}, colour_of, label)
+    for h in heights_of(mps):
+        c = colour_of(h)
         gs = gammas_of(mps, h)
         ax.plot(gs, [mps[(h, g)]["gamma_prime"] for g in gs], "o-", color=c, label="MPS H = %.2f m" % h)
         if drag:
@@ -168,11 +251,23 @@ def figure_gamma_prime(mps, drag, path):
     finish(fig, ax, "Fig. 5: sand fraction of the overflow against that of the column", path)
 
 
-def figure_history(mps, h, path):
+def figure_history(sweep_all, h, path):
+    """q(t)/q0 of every run at H; a failed run's partial series ends in a cross at its failure."""
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    for g in gammas_of(mps, h):
-        s = read_series(os.path.join(mps[(h, g)]["dir"], "series.csv"))
-        ax.plot(s["t"], s["overflow_volume"] / mps[(h, g)]["q0"], label="gamma = %.1f" % g)
+    for g in gammas_of(sweep_all, h):
+        rec = sweep_all[(h, g)]
+        series = os.path.join(rec["dir"], "series.csv")
+        if not os.path.exists(series):
+            continue
+        s = read_series(series)
+        if not len(s.get("t", [])):
+            continue
+        q = s["overflow_volume"] / rec["q0"]
+        if rec["status"] == "completed":
+            ax.plot(s["t"], q, label="gamma = %.1f" % g)
+        else:
+            line, = ax.plot(s["t"], q, "--", label="gamma = %.1f FAILED at t = %.2f s" % (g, s["t"][-1]))
+            ax.plot([s["t"][-1]], [q[-1]], "x", ms=9, mew=2, color=line.get_color())
     ax.set_xlabel("t [s]")
     ax.set_ylabel("q(t) / q0")
     finish(fig, ax, "Overflow history, MPS, H = %.2f m (the final value is q)" % h, path)
@@ -187,63 +282,10 @@ def slope(xs, ys):
     return float(np.polyfit(np.array(xs), np.array(ys), 1)[0])
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--scene", required=True)
-    ap.add_argument("--study", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
-    with open(a.scene, "rb") as f:
-        width = tomllib.load(f)["column"]["width"]
-    mps_all = load_sweep(os.path.join(a.study, "mps"), width)
-    if mps_all is None:
-        raise SystemExit("no MPS sweep in %s/mps" % a.study)
-    drag_all = load_sweep(os.path.join(a.study, "mps_drag"), width)
-    foam_all = load_sweep(os.path.join(a.study, "foam"), width)
-    mixture_all = {}
-    mixture_root = os.path.join(a.study, "foam_mixture")
-    if os.path.isdir(mixture_root):
-        for name in sorted(os.listdir(mixture_root)):
-            if name.startswith("gamma="):
-                g = float(name.split("=")[1])
-                for (h, _), rec in (load_sweep(os.path.join(mixture_root, name), width) or {}).items():
-                    rec["gamma"] = g
-                    mixture_all[(h, g)] = rec
-    mps, drag, foam = completed(mps_all), completed(drag_all), completed(foam_all)
-    mixture = completed(mixture_all)
-    failed = [k for k, v in list(mps_all.items()) + list((drag_all or {}).items()) + list((foam_all or {}).items())
-              + list(mixture_all.items())
-              if v["status"] != "completed"]
-    hs = heights_of(mps)
-    figures = []
-    if figure_snapshots(mps, 0.10, [0.0, 0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0], os.path.join(a.out, "fig3_snapshots.png"),
-                        "Fig. 3: run-up, MPS (density only)"):
-        figures.append(("fig3_snapshots.png", "Fig. 3: run-up at gamma = 0 and 0.3 (H = 0.10 m, MPS, density only)"))
-    if drag and figure_snapshots({**mps, **drag}, 0.10, [0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
-                                 os.path.join(a.out, "fig3b_snapshots_drag.png"), "MPS + sand_drag"):
-        figures.append(("fig3b_snapshots_drag.png", "The same at gamma = 0.3 with the sand_drag effect"))
-    figure_q(mps, drag, foam, mixture, os.path.join(a.out, "fig4_q_vs_gamma.png"))
-    figures.append(("fig4_q_vs_gamma.png", "Fig. 4: q/q0 against gamma for each H; interFoam pure water (stars, dotted) "
-                    "and homogeneous mixture (triangles)"))
-    figure_gamma_prime(mps, drag, os.path.join(a.out, "fig5_gamma_prime.png"))
-    figures.append(("fig5_gamma_prime.png", "Fig. 5: gamma' against gamma for each H"))
-    if 0.10 in hs:
-        figure_history(mps, 0.10, os.path.join(a.out, "overflow_history.png"))
-        figures.append(("overflow_history.png", "Overflow q(t)/q0 at H = 0.10 m: settled before t = 4 s?"))
-
-    # Findings, every number from the tables above.
+def sweep_findings(mps, gammas, excluded):
+    """The findings on q and gamma' from the completed runs `mps`; `excluded` notes the runs left out."""
     find = []
-    q_table, gp_table = [], []
-    gammas = sorted({g for (_, g) in mps_all})
-    def cell(h, g, key, form):  # a run that did not complete shows its status
-        if (h, g) in mps:
-            return form % mps[(h, g)][key]
-        return mps_all[(h, g)]["status"] if (h, g) in mps_all else "-"
-
-    for h in hs:
-        q_table.append(["%.2f" % h] + [cell(h, g, "q_rel", "%.4f") for g in gammas])
-        gp_table.append(["%.2f" % h] + [cell(h, g, "gamma_prime", "%.3f") if g > 0 else "-" for g in gammas])
+    hs = heights_of(mps)
     q_by_h = {h: [mps[(h, g)]["q_rel"] for g in gammas_of(mps, h)] for h in hs}
     spreads = {h: spread(q_by_h[h]) for h in hs}
     slopes = {h: slope(gammas_of(mps, h), q_by_h[h]) for h in hs if len(q_by_h[h]) > 1}  # a trend needs two runs
@@ -274,10 +316,85 @@ def main():
                 % (sum(mono.values()), len(mono),
                    ", ".join("H = %.2f m: %s" % (h, "yes" if mono[h] else "NO") for h in mono),
                    ", ".join("%.2f .. %.2f at H = %.2f m" % (min(ratio[h]), max(ratio[h]), h) for h in ratio)))
+    if excluded:
+        find = [f + excluded for f in find]
+    return find
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scene", required=True)
+    ap.add_argument("--study", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    with open(a.scene, "rb") as f:
+        width = tomllib.load(f)["column"]["width"]
+    mps_all = load_sweep(os.path.join(a.study, "mps"), width)
+    if mps_all is None:
+        raise SystemExit("no MPS sweep in %s/mps" % a.study)
+    drag_all = load_sweep(os.path.join(a.study, "mps_drag"), width)
+    foam_all = load_sweep(os.path.join(a.study, "foam"), width)
+    mixture_all = {}
+    mixture_root = os.path.join(a.study, "foam_mixture")
+    if os.path.isdir(mixture_root):
+        for name in sorted(os.listdir(mixture_root)):
+            if name.startswith("gamma="):
+                g = float(name.split("=")[1])
+                for (h, _), rec in (load_sweep(os.path.join(mixture_root, name), width) or {}).items():
+                    rec["gamma"] = g
+                    mixture_all[(h, g)] = rec
+    mps, drag, foam = completed(mps_all), completed(drag_all), completed(foam_all)
+    mixture = completed(mixture_all)
+    # Every run that did not complete, by part of the study, with the solver's reason: in the tables (their
+    # cells say "failed"), in the figures (crosses on the gamma axis) and in a table of their own.
+    failed_parts = {"MPS": failed_of(mps_all), "MPS + sand_drag": failed_of(drag_all),
+                    "interFoam": failed_of(foam_all), "interFoam mixture": failed_of(mixture_all)}
+    failed_parts = {k: v for k, v in failed_parts.items() if v}
+    failed_mark = " (failed runs: crosses on the gamma axis, see 'Failed runs')" if failed_parts else ""
+    hs = heights_of(mps)
+    figures = []
+    if figure_snapshots(mps_all, 0.10, [0.0, 0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
+                        os.path.join(a.out, "fig3_snapshots.png"), "Fig. 3: run-up, MPS (density only)"):
+        figures.append(("fig3_snapshots.png", "Fig. 3: run-up at gamma = 0 and 0.3 (H = 0.10 m, MPS, density only)"))
+    if drag_all and figure_snapshots({**mps_all, **drag_all}, 0.10, [0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
+                                     os.path.join(a.out, "fig3b_snapshots_drag.png"), "MPS + sand_drag"):
+        figures.append(("fig3b_snapshots_drag.png", "The same at gamma = 0.3 with the sand_drag effect"))
+    figure_q(mps, drag, foam, mixture, {k: v for k, v in failed_parts.items() if k != "interFoam mixture"},
+             os.path.join(a.out, "fig4_q_vs_gamma.png"))
+    figures.append(("fig4_q_vs_gamma.png", "Fig. 4: q/q0 against gamma for each H; interFoam pure water (stars, dotted) "
+                    "and homogeneous mixture (triangles)" + failed_mark))
+    figure_gamma_prime(mps, drag, {k: v for k, v in failed_parts.items() if k.startswith("MPS")},
+                       os.path.join(a.out, "fig5_gamma_prime.png"))
+    figures.append(("fig5_gamma_prime.png", "Fig. 5: gamma' against gamma for each H" + failed_mark))
+    if any(k[0] == 0.10 for k in mps_all):
+        figure_history(mps_all, 0.10, os.path.join(a.out, "overflow_history.png"))
+        figures.append(("overflow_history.png", "Overflow q(t)/q0 at H = 0.10 m: settled before t = 4 s? (a failed "
+                        "run dashed, to its failure)"))
+
+    # Findings, every number from the tables above.
+    find = []
+    q_table, gp_table = [], []
+    gammas = sorted({g for (_, g) in mps_all})
+    def cell(h, g, key, form):  # a run that did not complete shows its status
+        if (h, g) in mps:
+            return form % mps[(h, g)][key]
+        return mps_all[(h, g)]["status"] if (h, g) in mps_all else "-"
+
+    for h in heights_of(mps_all):
+        q_table.append(["%.2f" % h] + [cell(h, g, "q_rel", "%.4f") for g in gammas])
+        gp_table.append(["%.2f" % h] + [cell(h, g, "gamma_prime", "%.3f") if g > 0 else "-" for g in gammas])
+    if hs:
+        excluded = (" (failed runs left out: %s)" % ", ".join("H = %.2f m, gamma = %.1f" % k
+                                                              for k in sorted(failed_parts["MPS"]))
+                    if "MPS" in failed_parts else "")
+        find += sweep_findings(mps, gammas, excluded)
+    else:
+        find.append("**No MPS run completed**: no finding on q or gamma' (see 'Failed runs').")
     if foam:
         diffs = ["%+.1f %% at H = %.2f m (MPS %.4f, interFoam %.4f)"
                  % (100 * (mps[(h, 0.0)]["q"] / foam[(h, 0.0)]["q"] - 1), h, mps[(h, 0.0)]["q_rel"],
-                    foam[(h, 0.0)]["q_rel"]) for h in hs if (h, 0.0) in foam and (h, 0.0) in mps]
+                    foam[(h, 0.0)]["q_rel"]) for h in heights_of(foam) if (h, 0.0) in mps]
         find.append("**MPS against interFoam, pure water.** q_MPS / q_interFoam - 1: %s." % "; ".join(diffs))
     if mixture:
         rows = []
@@ -290,53 +407,68 @@ def main():
             rows.append(", ".join(parts_))
         find.append("**Cross-code check for sand (interFoam, column as a homogeneous mixture of density (1 - gamma) "
                     "1000 + gamma 2650 kg/m3, no slip between sand and water).** %s." % "; ".join(rows))
-    if drag:
-        dq = [(drag[k]["q_rel"] - mps[k]["q_rel"]) / mps[k]["q_rel"] for k in drag if k in mps]
-        dg = [drag[k]["gamma_prime"] - mps[k]["gamma_prime"] for k in drag if k in mps]
+    paired = [k for k in drag if k in mps]
+    if paired:
+        dq = [(drag[k]["q_rel"] - mps[k]["q_rel"]) / mps[k]["q_rel"] for k in paired]
+        dg = [drag[k]["gamma_prime"] - mps[k]["gamma_prime"] for k in paired]
         gd = {h: [drag[(h, g)]["gamma_prime"] / g for g in gammas_of(drag, h)] for h in heights_of(drag)}
-        find.append("**With the grain-size drag (sand_drag).** Relative to the density-only runs, q changes by "
-                    "%+.1f %% to %+.1f %% (mean %+.1f %%) and gamma' by %+.3f to %+.3f (mean %+.3f); gamma'/gamma "
-                    "with drag ranges over %s."
-                    % (100 * min(dq), 100 * max(dq), 100 * float(np.mean(dq)), min(dg), max(dg), float(np.mean(dg)),
+        find.append("**With the grain-size drag (sand_drag).** Relative to the density-only runs (%d pairs), q "
+                    "changes by %+.1f %% to %+.1f %% (mean %+.1f %%) and gamma' by %+.3f to %+.3f (mean %+.3f); "
+                    "gamma'/gamma with drag ranges over %s."
+                    % (len(paired), 100 * min(dq), 100 * max(dq), 100 * float(np.mean(dq)), min(dg), max(dg),
+                       float(np.mean(dg)),
                        ", ".join("%.2f .. %.2f at H = %.2f m" % (min(v), max(v), h) for h, v in gd.items())))
     all_runs = list(mps.values()) + list(drag.values())
-    worst = max(all_runs, key=lambda r: r["balance"])
-    find.append("**Volume balance.** Worst |V(end) - V(0)| / V(0) over the %d MPS runs: %.3f %% (H = %.2f m, gamma = "
-                "%.1f); particles lost in all runs together: %d."
-                % (len(all_runs), 100 * worst["balance"], worst["H"], worst["gamma"], sum(r["lost"] for r in all_runs)))
-    if failed:
-        find.append("**Failed runs:** %s." % ", ".join("H = %.2f m, gamma = %.1f" % k for k in failed))
+    if all_runs:
+        worst = max(all_runs, key=lambda r: r["balance"])
+        find.append("**Volume balance.** Worst |V(end) - V(0)| / V(0) over the %d completed MPS runs: %.3f %% (H = "
+                    "%.2f m, gamma = %.1f); particles lost in all runs together: %d."
+                    % (len(all_runs), 100 * worst["balance"], worst["H"], worst["gamma"],
+                       sum(r["lost"] for r in all_runs)))
+    failed_rows = [[part, "%.2f" % h, "%.1f" % g, rec["status"],
+                    "%.3f" % rec["failed_at"] if rec.get("failed_at") is not None else "-", rec["reason"]]
+                   for part, recs in failed_parts.items() for (h, g), rec in sorted(recs.items())]
+    if failed_rows:
+        find.append("**Failed runs (%d): %s.** They have no final q; the tables say 'failed', the figures mark them with "
+                    "crosses on the gamma axis, and the table 'Failed runs' gives the solver's reason."
+                    % (len(failed_rows), "; ".join("%s H = %s m, gamma = %s" % (r[0], r[1], r[2]) for r in failed_rows)))
     timings = []
     tpath = os.path.join(a.study, "timings.txt")
     if os.path.exists(tpath):
         timings = [line.strip() for line in open(tpath) if line.strip()]
 
+    def value(sweep, k, key, form):  # a run that did not complete shows its status; an absent one "-"
+        if sweep and k in sweep:
+            return form % sweep[k][key] if sweep[k]["status"] == "completed" else sweep[k]["status"]
+        return "-"
+
     def drag_rows():
-        rows = []
-        for h in heights_of(drag):
-            for g in gammas_of(drag, h):
-                d, m = drag[(h, g)], mps.get((h, g))
-                rows.append(["%.2f" % h, "%.1f" % g, "%.4f" % m["q_rel"] if m else "-", "%.4f" % d["q_rel"],
-                             "%.3f" % m["gamma_prime"] if m else "-", "%.3f" % d["gamma_prime"]])
-        return rows
+        return [["%.2f" % h, "%.1f" % g, value(mps_all, (h, g), "q_rel", "%.4f"),
+                 value(drag_all, (h, g), "q_rel", "%.4f"), value(mps_all, (h, g), "gamma_prime", "%.3f"),
+                 value(drag_all, (h, g), "gamma_prime", "%.3f")]
+                for h in heights_of(drag_all) for g in gammas_of(drag_all, h)]
 
     cost_rows = [["%.2f" % r["H"], "%.1f" % r["gamma"], str(r["elements"]), str(r["steps"]), "%.0f" % r["wall"],
                   "%.3f" % (100 * r["balance"]), "%d" % r["lost"]] for r in sorted(mps.values(), key=lambda r: (r["H"], r["gamma"]))]
     tables = [("q/q0 (MPS, density only; rows H [m], columns gamma)", ["H"] + ["%.1f" % g for g in gammas], q_table),
               ("gamma' (MPS, density only)", ["H"] + ["%.1f" % g for g in gammas], gp_table)]
-    if foam:
+    if foam_all:
         tables.append(("interFoam, pure water", ["H", "q [m2/m]", "q/q0", "cells", "wall [s]"],
-                       [["%.2f" % h, "%.5f" % foam[(h, 0.0)]["q"], "%.4f" % foam[(h, 0.0)]["q_rel"],
-                         str(foam[(h, 0.0)]["elements"]), "%.0f" % foam[(h, 0.0)]["wall"]]
-                        for h in heights_of(foam)]))
-    if mixture:
+                       [["%.2f" % h] + [value(foam_all, (h, 0.0), key, form) for key, form in
+                                        (("q", "%.5f"), ("q_rel", "%.4f"), ("elements", "%d"), ("wall", "%.0f"))]
+                        for h in heights_of(foam_all)]))
+    if mixture_all:
         tables.append(("interFoam, homogeneous mixture", ["H", "gamma", "q [m2/m]", "q/q0", "MPS q/q0", "wall [s]"],
-                       [["%.2f" % h, "%.1f" % g, "%.5f" % r["q"], "%.4f" % r["q_rel"],
-                         "%.4f" % mps[(h, g)]["q_rel"] if (h, g) in mps else "-", "%.0f" % r["wall"]]
-                        for (h, g), r in sorted(mixture.items())]))
-    if drag:
+                       [["%.2f" % h, "%.1f" % g, value(mixture_all, (h, g), "q", "%.5f"),
+                         value(mixture_all, (h, g), "q_rel", "%.4f"), value(mps_all, (h, g), "q_rel", "%.4f"),
+                         value(mixture_all, (h, g), "wall", "%.0f")]
+                        for (h, g) in sorted(mixture_all)]))
+    if drag_all:
         tables.append(("sand_drag against density only", ["H", "gamma", "q/q0", "q/q0 drag", "gamma'", "gamma' drag"],
                        drag_rows()))
+    if failed_rows:
+        tables.append(("Failed runs", ["part", "H", "gamma", "status", "t [s]", "reason (solver or log)"],
+                       failed_rows))
     tables.append(("MPS runs (density only): cost and balance",
                    ["H", "gamma", "particles (with walls)", "steps", "wall [s]", "volume balance [%]", "lost"], cost_rows))
 

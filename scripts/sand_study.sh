@@ -37,14 +37,19 @@ mpsverify="$build/app/mpsverify"
 scene=scenes/runup_sand.toml
 heights=0.05,0.10,0.15,0.20
 mkdir -p "$out"
-timed() {  # timed NAME COMMAND...: runs it and appends its wall time and the machine load to OUT/timings.txt
+failed_parts=()
+# timed NAME COMMAND...: runs it and appends its wall time, exit status and the machine load to OUT/timings.txt.
+# A sweep with failed runs exits non-zero; the study goes on (the other parts and the report do not depend on
+# it: the report marks the failed runs and says why), and this script exits non-zero at the end.
+timed() {
   local name=$1; shift
-  local start end
+  local start end status=0
   start=$(date +%s.%N)
-  "$@"
+  "$@" || status=$?
   end=$(date +%s.%N)
-  printf '%s wall_seconds=%.1f jobs=%s cores=%s load_after="%s"\n' "$name" "$(echo "$end - $start" | bc)" "$jobs" \
-    "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/timings.txt"
+  printf '%s wall_seconds=%.1f exit_status=%s jobs=%s cores=%s load_after="%s"\n' "$name" \
+    "$(echo "$end - $start" | bc)" "$status" "$jobs" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/timings.txt"
+  if [ "$status" != 0 ]; then failed_parts+=("$name"); fi
 }
 
 "$mpsverify" explain "$scene" > "$out/explain.txt"
@@ -72,3 +77,7 @@ if [ "$foam" = 1 ]; then
 fi
 /usr/bin/python3 reports/render_sand_study.py --scene "$scene" --study "$out" --out "$out/report"
 echo "study report: $out/report/study.html"
+if [ ${#failed_parts[@]} -gt 0 ]; then
+  echo "sand_study.sh: runs failed in: ${failed_parts[*]} (the report's 'Failed runs' table says which and why)" >&2
+  exit 1
+fi
