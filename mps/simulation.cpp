@@ -172,11 +172,35 @@ double Simulation::allowedDt() const {
   const double u = maxSpeed();
   if (u > 0.0) dt = std::min(dt, m.courant * m.l0 / u);
   for (const auto& e : pipeline_) dt = std::min(dt, e->maxTimeStep());
+  return std::min(dt, pairApproachDt());
+}
+
+double Simulation::pairApproachDt() const {
+  // The Courant limit bounds each particle's move (courant l0), so a pair may close up to 2 courant l0 per step:
+  // a pair already closer than that (a splash, a heavy sand particle in water) can pass through its collision
+  // distance within one step, the collision (at x*) no longer sees it approach, and the number density and
+  // pressure gradient of the near-overlapping pair (w = re/r - 1) kick both apart at many times the flow speed
+  // (the run-up diverged so: a water-sand pair 0.30 l0 apart closing at 4.4 m/s with dt = 3.0e-4 s, 0.04 l0 apart
+  // at x*). This limit keeps every pair's gap at x* above (1 - pair_courant) of its gap at x^n.
+  const double c = scene_.mps.pair_courant;
+  const Particles& p = particles_;
+  if (c <= 0.0 || x_built_.size() != p.size()) return std::numeric_limits<double>::infinity();
+  const double re = kernel_.re_n;
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = p.firstFluid(); i < p.size(); ++i)
+    for (const Neighbour* nb = neighbours_.begin(i); nb != neighbours_.end(i); ++nb) {
+      if (nb->r >= re || nb->r <= 0.0) continue;
+      const int j = nb->j;
+      const double approach = ((p.vx[i] - p.vx[j]) * nb->dx + (p.vy[i] - p.vy[j]) * nb->dy) / nb->r;
+      if (approach > 0.0) dt = std::min(dt, c * nb->r / approach);
+    }
   return dt;
 }
 
 StepStats Simulation::step(double dt_limit) {
   StepStats stats;
+  // The pair limit of the time step reads the pairs at x^n.
+  if (neighbours_at_start_ || scene_.mps.pair_courant > 0.0) ensureNeighbours();
   const double dt = std::min(dt_limit, allowedDt());
   stats.dt = dt;
   Particles& p = particles_;
@@ -188,7 +212,6 @@ StepStats Simulation::step(double dt_limit) {
   ay_.assign(n, 0.0);
   StepContext ctx{scene_, kernel_, walls_, p, neighbours_, ax_, ay_, dt, time_, stats};
 
-  if (neighbours_at_start_) ensureNeighbours();
   std::size_t e = 0;
   for (; e < pipeline_.size() && pipeline_[e]->stage() <= Stage::Forces; ++e) {  // Materials, then Forces
     Stopwatch sw(times_.effects[e]);
@@ -283,6 +306,8 @@ std::string Simulation::explain() const {
                      "n0 = {:.6g}, lambda = {:.6g} m2\n",
                      scene_.mps.re_density, kernel_.n0, scene_.mps.re_laplacian, kernel_.n0_lap, kernel_.lambda);
   out += fmt::format("time step: min(dt_max = {} s, Courant {} * l0 / max|u|", scene_.mps.dt_max, scene_.mps.courant);
+  if (scene_.mps.pair_courant > 0.0)
+    out += fmt::format(", {} * r_ij / approach speed of every pair within re", scene_.mps.pair_courant);
   for (const auto& e : pipeline_)
     if (std::isfinite(e->maxTimeStep())) out += fmt::format(", {} limit {:.3g} s", e->name(), e->maxTimeStep());
   out += ")\n";
@@ -319,6 +344,7 @@ nlohmann::json Simulation::settings() const {
   return {{"l0", m.l0},
           {"courant", m.courant},
           {"dt_max", m.dt_max},
+          {"pair_courant", m.pair_courant},
           {"re_density", m.re_density},
           {"re_laplacian", m.re_laplacian},
           {"n0", kernel_.n0},

@@ -71,6 +71,9 @@ class Simulation {
   const Totals& totals() const { return totals_; }
   double time() const { return time_; }
   double maxSpeed() const;
+  // The pair limit of the time step (mps.pair_courant): min over approaching pairs of pair_courant r_ij / approach
+  // speed, from the current neighbour list (infinity when off, or when the list is not that of these particles).
+  double pairApproachDt() const;
   long neighbourBuilds() const { return neighbour_builds_; }
   double kineticEnergy() const;  // per unit width, J/m
 

@@ -493,6 +493,8 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
     m.l0 = r.number("l0", "a particle spacing > 0 in m", 0.0, 1e3, true);
     m.courant = r.number("courant", "a Courant number in (0, 0.5]", 0.0, 0.5, true, m.courant);
     m.dt_max = r.number("dt_max", "a time-step cap > 0 in s", 0.0, 1.0, true, m.dt_max);
+    m.pair_courant = r.number("pair_courant", "a fraction of a pair's gap in [0, 1) (0: no pair limit)", 0.0, 0.999,
+                              false, m.pair_courant);
     m.re_density = r.number("re_density", "a radius in [1.5, 4] l0", 1.5, 4.0, false, m.re_density);
     m.re_laplacian = r.number("re_laplacian", "a radius in [2, 5] l0", 2.0, 5.0, false, m.re_laplacian);
     m.surface_beta = r.number("surface_beta", "a threshold in (0.5, 1)", 0.5, 1.0, true, m.surface_beta);

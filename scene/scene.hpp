@@ -58,6 +58,9 @@ struct Material {
 struct MpsNumerics {
   double l0 = 0.0;                   // particle spacing [m]
   double courant = 0.2;              // dt <= courant * l0 / max speed
+  // dt <= pair_courant * r_ij / (approach speed of i and j) over every approaching pair within re: no pair closes
+  // more than this fraction of its gap in one step (the collision then catches it before it overlaps). 0: off.
+  double pair_courant = 0.0;
   double dt_max = 1e-3;              // cap on the time step [s]
   double re_density = 2.1;           // radius for number density and gradient, in l0
   double re_laplacian = 3.1;         // radius for the Laplacian, in l0
