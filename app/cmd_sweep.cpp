@@ -53,11 +53,14 @@ struct Job {
   std::string command;
 };
 
+// A finished run: the MPS runner writes status "completed", the interFoam runner "ok" (app/cmd_foam.cpp). Reading
+// only "completed" listed every interFoam run as failed and ran it again on every resume.
 bool completed(const fs::path& dir) {
   std::ifstream in(dir / "run.json");
   if (!in) return false;
   try {
-    return nlohmann::json::parse(in).value("status", "") == "completed";
+    const std::string status = nlohmann::json::parse(in).value("status", "");
+    return status == "completed" || status == "ok";
   } catch (const std::exception&) {
     return false;
   }

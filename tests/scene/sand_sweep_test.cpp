@@ -7,7 +7,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
+#include <string>
 
 #include "compare/metrics.hpp"
 #include "compare/series.hpp"
@@ -56,4 +60,32 @@ TEST(SandSweepMps, VolumeBalanceAndTrendsAtL10mm) {
     EXPECT_GT(at(h, 0.25).gamma_prime, 0.0) << "H = " << h;
     EXPECT_GT(at(h, 0.5).gamma_prime, at(h, 0.25).gamma_prime) << "gamma' grows with gamma at H = " << h;
   }
+}
+
+// The sweep takes a finished interFoam run (its runner writes status "ok", the MPS runner "completed") as finished:
+// it must not run it again and must put its last series row in the table. Before, every interFoam run of the sand
+// study was listed as failed and rerun on every resume. Nothing runs here: the run directory is prepared.
+TEST(SandSweep, TakesAFinishedInterFoamRunAsCompleted) {
+  const auto out = std::filesystem::path(MPSV_TEST_OUTPUT) / "sweep_foam_status";
+  std::filesystem::remove_all(out);
+  const auto run = out / "runs" / "height=0.10";
+  std::filesystem::create_directories(run);
+  std::ofstream(run / "run.json") << R"({"code": "interFoam", "status": "ok", "elements": 6755, "steps": 4119,
+                                          "wall_seconds": 97.0})";
+  std::ofstream(run / "series.csv") << "t,front_x,overflow_volume,overflow_sand_volume,fluid_volume\n"
+                                       "0,0.4,0,0,0.04\n4,0.95,0.018,0,0.03998\n";
+  const std::string command = fmt::format("'{}' sweep '{}' --code foam --set foam.cell=0.01 --vary column.height=0.10 "
+                                          "--out '{}' > '{}' 2>&1",
+                                          MPSV_BINARY, test::sceneFile("runup_sand.toml").string(), out.string(),
+                                          (out / "sweep.log").string());
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  std::ifstream log(out / "sweep.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("already completed"), std::string::npos) << text;
+  std::ifstream table(out / "results.csv");
+  std::string header, row;
+  std::getline(table, header);
+  std::getline(table, row);
+  EXPECT_EQ(row.rfind("0.10,completed,6755,4119,", 0), 0u) << row;
+  EXPECT_NE(row.find(",0.018,"), std::string::npos) << row;
 }
