@@ -147,7 +147,13 @@ void addFluidParticles(const Scene& scene, const WallGeometry& geometry, Particl
     // Exactly round(gamma N) sand particles, placed at random (Fisher-Yates on mt19937_64, whose output the
     // standard fixes, so the placement is the same on every platform).
     const std::size_t count = particles.size() - first;
-    const auto sand = static_cast<std::size_t>(std::llround(c.sand_fraction * static_cast<double>(count)));
+    if (c.sand_as_fraction) {  // every particle a mixture of grain volume fraction c (the sand_drift effect)
+      for (std::size_t k = first; k < particles.size(); ++k)
+        particles.rho[k] = (1.0 - c.sand_fraction) * scene.water.density + c.sand_fraction * scene.sand.density;
+    }
+    const auto sand = c.sand_as_fraction
+                          ? std::size_t{0}
+                          : static_cast<std::size_t>(std::llround(c.sand_fraction * static_cast<double>(count)));
     std::vector<std::size_t> order(count);
     for (std::size_t k = 0; k < count; ++k) order[k] = first + k;
     std::mt19937_64 rng(c.seed);

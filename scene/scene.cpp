@@ -461,6 +461,9 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
     c.height = r.number("height", "a height > 0 in m", 0.0, 1e3, true);
     c.sand_fraction = r.number("sand_fraction", "a sand fraction in [0, 1]", 0.0, 1.0, false, 0.0);
     c.seed = static_cast<std::uint64_t>(r.integer("seed", "a random seed >= 0", 0, INT64_MAX, 1));
+    const std::string carrier = r.text("sand_carrier", "\"particles\" or \"fraction\"", std::string("particles"));
+    if (carrier != "particles" && carrier != "fraction") r.fail("sand_carrier", "\"particles\" or \"fraction\"", r.find("sand_carrier"));
+    c.sand_as_fraction = carrier == "fraction";
     r.finish();
     s.column = c;
   }
@@ -482,6 +485,10 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
                                  file.string(), s.column->sand_fraction));
   // Sand needs per-particle density in the pressure projection, which only the multi_density effect supplies (a
   // pure-water scene runs no multi-density code).
+  if (s.column && s.column->sand_as_fraction && s.column->sand_fraction > 0.0 && !s.hasEffect("sand_drift"))
+    throw SceneError(fmt::format("{}: key 'column.sand_carrier': the column carries its sand as a fraction, so the "
+                                 "effects must name \"sand_drift\" (without it the sand would never leave its particles)",
+                                 file.string()));
   if (s.column && s.column->sand_fraction > 0.0 && !s.hasEffect("multi_density"))
     throw SceneError(fmt::format("{}: key 'scene.effects': the column holds sand (column.sand_fraction = {}), so the "
                                  "effects must name \"multi_density\" (per-particle density in the pressure projection)",

@@ -39,6 +39,10 @@ struct Column {
   double height = 0.0;
   double sand_fraction = 0.0;  // 0..1, fraction of the column's particles (MPS) that are sand
   std::uint64_t seed = 1;      // random placement of the sand
+  // sand_carrier = "fraction": every column particle carries the sand as a grain volume fraction c = sand_fraction
+  // (density (1 - c) rho_water + c rho_sand, material water; the sand_drift effect settles it through the
+  // particles) instead of round(gamma N) particles of solid sand ("particles", the source study's model).
+  bool sand_as_fraction = false;
 };
 
 // Water at rest: everything on the fluid side of the walls with x_min <= x <= x_max and y <= level.
