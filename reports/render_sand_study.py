@@ -98,6 +98,21 @@ def load_sweep(sweep_dir, width):
     return out
 
 
+def resolution_of(sweep, key):
+    """The resolution the sweep's runs report in run.json (l0 for MPS, cell for interFoam), e.g. "5 mm"."""
+    values = set()
+    for rec in (sweep or {}).values():
+        path = os.path.join(rec["dir"], "run.json")
+        try:
+            with open(path) as f:
+                v = json.load(f).get(key)
+            if v:
+                values.add("%g mm" % (1000 * v))
+        except (OSError, ValueError):
+            pass
+    return " and ".join(sorted(values)) if values else "unknown resolution"
+
+
 def completed(sweep):
     return {k: v for k, v in (sweep or {}).items() if v["status"] == "completed"}
 
@@ -476,9 +491,12 @@ def main():
              "column of height H = 5 to 20 cm with sand fraction gamma = 0 to 50 %% (sand = MPS particles of 2650 "
              "kg/m3, placed at random; otherwise like water) onto a 1/10 slope and measures the overflow q into a "
              "reservoir and its sand fraction gamma'. Its figures are not in the text, so the comparison below is with "
-             "its stated findings only. Here: scene %s, MPS at l0 = 5 mm (the study's 800 to 3 200 column particles), "
-             "interFoam for pure water. q is the fluid volume inside the reservoir region at t = end (compare/), q0 = "
-             "column width x H." % a.scene)
+             "its stated findings only. Here: scene %s, MPS at l0 = %s (%s), interFoam at %s cells for pure water and "
+             "the homogeneous mixture. q is the fluid volume inside the reservoir region at t = end (compare/), q0 = "
+             "column width x H." % (a.scene, resolution_of(mps_all, "l0"),
+                                    "the study's 800 to 3 200 column particles"
+                                    if resolution_of(mps_all, "l0") == "5 mm" else "NOT the study's 5 mm",
+                                    resolution_of(foam_all, "cell")))
     md = ["# Sand-water run-up study", "", intro, "", "## Findings", ""] + ["- " + f for f in find] + [""]
     for title, header, rows in tables:
         md += ["## " + title, "", "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]

@@ -10,7 +10,9 @@
 #   4. the figures and the study report (reports/render_sand_study.py): OUT/report/study.md and study.html.
 # Every step is resumable: a finished run is not run again.
 #   scripts/sand_study.sh [--out DIR] [--jobs N] [--build DIR] [--foam-cell M] [--mixture-gammas G1,G2]
-#                         [--no-drag] [--no-foam]
+#                         [--no-drag] [--no-foam] [--mps-l0 M]
+# --mps-l0 0.01 runs the MPS sweeps at 10 mm (a quick look, about a quarter of the cost; the study's resolution
+# is the scene's 5 mm).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=out/sand_study
@@ -21,6 +23,7 @@ drag=1
 foam=1
 mixture_gammas=0.3
 grain_diameter=0.0002  # m: fine sand
+mps_l0=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
@@ -30,6 +33,7 @@ while [ $# -gt 0 ]; do
     --mixture-gammas) mixture_gammas=$2; shift 2 ;;
     --no-drag) drag=0; shift ;;
     --no-foam) foam=0; shift ;;
+    --mps-l0) mps_l0=$2; shift 2 ;;
     *) echo "sand_study.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -37,6 +41,8 @@ mpsverify="$build/app/mpsverify"
 scene=scenes/runup_sand.toml
 heights=0.05,0.10,0.15,0.20
 mkdir -p "$out"
+mps_sets=()
+if [ -n "$mps_l0" ]; then mps_sets=(--set "mps.l0=$mps_l0"); fi
 failed_parts=()
 # timed NAME COMMAND...: runs it and appends its wall time, exit status and the machine load to OUT/timings.txt.
 # A sweep with failed runs exits non-zero; the study goes on (the other parts and the report do not depend on
@@ -52,14 +58,14 @@ timed() {
   if [ "$status" != 0 ]; then failed_parts+=("$name"); fi
 }
 
-"$mpsverify" explain "$scene" > "$out/explain.txt"
-timed mps_sweep "$mpsverify" sweep "$scene" --vary column.height=$heights \
+"$mpsverify" explain "$scene" "${mps_sets[@]}" > "$out/explain.txt"
+timed mps_sweep "$mpsverify" sweep "$scene" "${mps_sets[@]}" --vary column.height=$heights \
   --vary column.sand_fraction=0,0.1,0.2,0.3,0.4,0.5 --out "$out/mps" --jobs "$jobs"
 if [ "$drag" = 1 ]; then
   drag_effects='["multi_density", "gravity", "viscosity", "collision", "surface_pnd", "pressure", "sand_drag", "lost_particles"]'
-  "$mpsverify" explain "$scene" --set "scene.effects=$drag_effects" \
+  "$mpsverify" explain "$scene" "${mps_sets[@]}" --set "scene.effects=$drag_effects" \
     --set "materials.sand.grain_diameter=$grain_diameter" > "$out/explain_drag.txt"
-  timed mps_drag_sweep "$mpsverify" sweep "$scene" --set "scene.effects=$drag_effects" \
+  timed mps_drag_sweep "$mpsverify" sweep "$scene" "${mps_sets[@]}" --set "scene.effects=$drag_effects" \
     --set "materials.sand.grain_diameter=$grain_diameter" --vary column.height=$heights \
     --vary column.sand_fraction=0.1,0.2,0.3,0.4,0.5 --out "$out/mps_drag" --jobs "$jobs"
 fi
