@@ -295,7 +295,11 @@ std::string Simulation::explain() const {
                      particles_.firstFluid(), scene_.mps.l0);
   std::size_t sand = 0;
   for (std::size_t i = particles_.firstFluid(); i < particles_.size(); ++i) sand += particles_.material[i] == compare::kSand;
-  if (sand > 0)
+  if (scene_.column && scene_.column->sand_as_fraction && scene_.column->sand_fraction > 0.0)
+    out += fmt::format("materials: water (rho = {} kg/m3); the column's particles carry sand (rho = {} kg/m3) as a grain "
+                       "volume fraction c0 = {} (sand_carrier = \"fraction\")\n",
+                       scene_.water.density, scene_.sand.density, scene_.column->sand_fraction);
+  else if (sand > 0)
     out += fmt::format("materials: {} water (rho = {} kg/m3), {} sand (rho = {} kg/m3) placed with seed {}\n",
                        particles_.fluidCount() - sand, scene_.water.density, sand, scene_.sand.density,
                        scene_.column ? scene_.column->seed : 0);
