@@ -54,7 +54,7 @@ timed() {
   "$@" || status=$?
   end=$(date +%s.%N)
   printf '%s wall_seconds=%.1f exit_status=%s jobs=%s cores=%s load_after="%s"\n' "$name" \
-    "$(echo "$end - $start" | bc)" "$status" "$jobs" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/timings.txt"
+    "$(echo "$end - $start" | bc)" "$status" "$jobs" "$(nproc --all)" "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/timings.txt"
   if [ "$status" != 0 ]; then failed_parts+=("$name"); fi
 }
 
