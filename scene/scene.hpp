@@ -39,6 +39,10 @@ struct Column {
   double height = 0.0;
   double sand_fraction = 0.0;  // 0..1, fraction of the column's particles (MPS) that are sand
   std::uint64_t seed = 1;      // random placement of the sand
+  // sand_carrier = "fraction": every column particle carries the sand as a grain volume fraction c = sand_fraction
+  // (density (1 - c) rho_water + c rho_sand, material water; the sand_drift effect settles it through the
+  // particles) instead of round(gamma N) particles of solid sand ("particles", the source study's model).
+  bool sand_as_fraction = false;
 };
 
 // Water at rest: everything on the fluid side of the walls with x_min <= x <= x_max and y <= level.
@@ -58,6 +62,9 @@ struct Material {
 struct MpsNumerics {
   double l0 = 0.0;                   // particle spacing [m]
   double courant = 0.2;              // dt <= courant * l0 / max speed
+  // dt <= pair_courant * r_ij / (approach speed of i and j) over every approaching pair within re: no pair closes
+  // more than this fraction of its gap in one step (the collision then catches it before it overlaps). 0: off.
+  double pair_courant = 0.0;
   double dt_max = 1e-3;              // cap on the time step [s]
   double re_density = 2.1;           // radius for number density and gradient, in l0
   double re_laplacian = 3.1;         // radius for the Laplacian, in l0
