@@ -16,12 +16,13 @@
 
 #include "compare/definitions.hpp"
 #include "mps/effect.hpp"
+#include "mps/grain_settling.hpp"
 
 namespace mpsv::mps {
 namespace {
 
-constexpr double kC1 = 18.0;  // Ferguson & Church (2004), natural grains, sieve diameters
-constexpr double kC2 = 1.0;
+using grain::kC1;
+using grain::kC2;
 
 class SandDrag final : public Effect {
  public:
@@ -42,8 +43,7 @@ class SandDrag final : public Effect {
 
   // The Ferguson & Church settling velocity of one grain in still water [m/s].
   double settlingVelocity() const {
-    const double r = rho_s_ / rho_w_ - 1.0;
-    return r * g_ * d_ * d_ / (kC1 * nu_ + std::sqrt(0.75 * kC2 * r * g_ * d_ * d_ * d_));
+    return grain::fergusonChurchVelocity(d_, nu_, rho_w_, rho_s_, g_);
   }
 
   // beta(s) [1/s]: s C_D = ((sqrt(C2 s) + sqrt(C2 s + 16 C1 nu / (3 d))) / 2)^2, finite at s = 0 (Stokes).

@@ -19,13 +19,11 @@
 #include <cmath>
 
 #include "mps/effect.hpp"
+#include "mps/grain_settling.hpp"
 #include "mps/kernel.hpp"
 
 namespace mpsv::mps {
 namespace {
-
-constexpr double kC1 = 18.0;  // Ferguson & Church (2004), natural grains, sieve diameters
-constexpr double kC2 = 1.0;
 
 class SandDrift final : public Effect {
  public:
@@ -45,8 +43,7 @@ class SandDrift final : public Effect {
       throw SceneError(fmt::format("{}: key 'physics.gravity': the sand_drift effect needs gravity", scene.file.string()));
     gx_ = g_.x / g;
     gy_ = g_.y / g;
-    const double r = rho_s_ / rho_w_ - 1.0;
-    w_ = r * g * d_ * d_ / (kC1 * nu_ + std::sqrt(0.75 * kC2 * r * g * d_ * d_ * d_));
+    w_ = grain::fergusonChurchVelocity(d_, nu_, rho_w_, rho_s_, g);
     n_ = richardsonZakiExponent(w_ * d_ / nu_);
   }
   Stage stage() const override { return Stage::Interphase; }
