@@ -3,7 +3,12 @@
 // fraction). The tests compute the analytic values on their own.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string>
+
+#include "scene/scene.hpp"
 
 namespace mpsv::mps::grain {
 
@@ -14,6 +19,17 @@ constexpr double kC2 = 1.0;
 inline double fergusonChurchVelocity(double d, double nu, double rho_w, double rho_s, double g) {
   const double r = rho_s / rho_w - 1.0;
   return r * g * d * d / (kC1 * nu + std::sqrt(0.75 * kC2 * r * g * d * d * d));
+}
+
+// The scene keys a grain-size effect (named `effect`) needs: a grain diameter and sand heavier than water.
+inline void requireGrain(const Scene& scene, const std::string& effect) {
+  if (scene.sand.grain_diameter <= 0.0)
+    throw SceneError(fmt::format("{}: key 'materials.sand.grain_diameter': the {} effect needs a grain diameter > 0 in m",
+                                 scene.file.string(), effect));
+  if (scene.sand.density <= scene.water.density)
+    throw SceneError(fmt::format("{}: key 'materials.sand.density': the {} effect needs sand heavier than water ({} "
+                                 "kg/m3), got {}",
+                                 scene.file.string(), effect, scene.water.density, scene.sand.density));
 }
 
 }  // namespace mpsv::mps::grain

@@ -29,14 +29,7 @@ class SandDrag final : public Effect {
   explicit SandDrag(const Scene& scene)
       : d_(scene.sand.grain_diameter), nu_(scene.water.viscosity), rho_w_(scene.water.density),
         rho_s_(scene.sand.density), g_(std::hypot(scene.gravity.x, scene.gravity.y)) {
-    if (d_ <= 0.0)
-      throw SceneError(fmt::format("{}: key 'materials.sand.grain_diameter': the sand_drag effect needs a grain "
-                                   "diameter > 0 in m",
-                                   scene.file.string()));
-    if (rho_s_ <= rho_w_)
-      throw SceneError(fmt::format("{}: key 'materials.sand.density': the sand_drag effect needs sand heavier than "
-                                   "water ({} kg/m3), got {}",
-                                   scene.file.string(), rho_w_, rho_s_));
+    grain::requireGrain(scene, "sand_drag");
   }
   Stage stage() const override { return Stage::Interphase; }
   std::vector<Stage> requiredStages() const override { return {Stage::Materials, Stage::Projection}; }

@@ -30,14 +30,7 @@ class SandDrift final : public Effect {
   explicit SandDrift(const Scene& scene)
       : d_(scene.sand.grain_diameter), nu_(scene.water.viscosity), rho_w_(scene.water.density),
         rho_s_(scene.sand.density), g_(scene.gravity) {
-    if (d_ <= 0.0)
-      throw SceneError(fmt::format("{}: key 'materials.sand.grain_diameter': the sand_drift effect needs a grain "
-                                   "diameter > 0 in m",
-                                   scene.file.string()));
-    if (rho_s_ <= rho_w_)
-      throw SceneError(fmt::format("{}: key 'materials.sand.density': the sand_drift effect needs sand heavier than "
-                                   "water ({} kg/m3), got {}",
-                                   scene.file.string(), rho_w_, rho_s_));
+    grain::requireGrain(scene, "sand_drift");
     const double g = std::hypot(g_.x, g_.y);
     if (g <= 0.0)
       throw SceneError(fmt::format("{}: key 'physics.gravity': the sand_drift effect needs gravity", scene.file.string()));
