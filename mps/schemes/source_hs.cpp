@@ -30,18 +30,10 @@ class HigherOrderSource : public PressureSource {
  public:
   HigherOrderSource(const Scene& s, bool compensate, bool lattice_normalised = false)
       : rho0_(s.water.density), compensate_(compensate), lattice_normalised_(lattice_normalised) {
-    if (lattice_normalised_) {
-      // sum_j re x_j^2 / r_j^3 over the square lattice within re (j != i)
-      const double l0 = s.mps.l0, re = s.mps.re_density * l0;
-      const int reach = static_cast<int>(std::ceil(s.mps.re_density));
-      double sum = 0.0;
-      for (int a = -reach; a <= reach; ++a)
-        for (int c = -reach; c <= reach; ++c) {
-          const double r = l0 * std::hypot(a, c);
-          if (r > 0.0 && r < re) sum += re * (a * l0) * (a * l0) / (r * r * r);
-        }
-      lattice_scale_ = 1.0 / sum;
-    }
+    // On the square lattice sum_j re x_j^2 / r_j^3 = (1/2) sum_j re / r_j (x and y are alike), the sum the HL
+    // Laplacian is normalised with.
+    if (lattice_normalised_)
+      lattice_scale_ = 2.0 / latticeConstants(s.mps.l0, s.mps.re_density * s.mps.l0).sum_re_over_r;
   }
   void compute(const StepContext& ctx, std::vector<double>& b) const override {
     const Particles& p = ctx.particles;
