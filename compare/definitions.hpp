@@ -9,11 +9,12 @@
 
 namespace mpsv::compare {
 
-// Fluid particles at one time: positions, material (0 water, 1 sand) and the spacing l0.
+// Fluid particles at one time: positions, the sand volume fraction each particle holds (1 a particle of solid
+// sand, 0 water, c in between a mixture particle that carries sand as a grain fraction) and the spacing l0.
 // Each particle stands for the area l0^2 (per unit width).
 struct ParticleSample {
   std::vector<Vec2> position;
-  std::vector<int> material;
+  std::vector<double> sand_share;
   double spacing = 0.0;
 };
 
@@ -23,8 +24,9 @@ struct SampleMeasures {
   double front_x = 0.0;               // m: largest x at which the main body touches the bed
   double height_left = 0.0;           // m: residual column height at the scene's height_x wall (0 if none)
   double overflow_volume = 0.0;       // m2: fluid area inside the reservoir region
-  double overflow_sand_volume = 0.0;  // m2: the sand part of it
+  double overflow_sand_volume = 0.0;  // m2: the sand part of it (sum of area x sand_share)
   double fluid_volume = 0.0;          // m2: all fluid
+  double sand_volume = 0.0;           // m2: all the sand in the fluid (sum of area x sand_share)
   double main_body_fraction = 0.0;    // share of the fluid volume in the main body
 };
 

@@ -92,9 +92,10 @@ SampleMeasures measureParticles(const ParticleSample& sample, const Probes& prob
   double front = -INFINITY, top = -INFINITY;
   std::size_t in_main = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    m.sand_volume += area * sample.sand_share[i];
     if (probes.reservoir && probes.reservoir->contains(pos[i])) {
       m.overflow_volume += area;
-      if (sample.material[i] == kSand) m.overflow_sand_volume += area;
+      m.overflow_sand_volume += area * sample.sand_share[i];
     }
     if (!main[i]) continue;
     ++in_main;

@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -20,17 +21,24 @@ namespace {
 compare::ParticleSample sampleOf(const Simulation& sim) {
   const Particles& p = sim.particles();
   compare::ParticleSample s;
-  s.spacing = sim.scene().mps.l0;
+  const Scene& scene = sim.scene();
+  s.spacing = scene.mps.l0;
+  // A mixture particle (sand_carrier = "fraction") holds the sand its density says; a sand particle is all sand.
+  const bool fractions = scene.column && scene.column->sand_as_fraction;
+  const double span = scene.sand.density - scene.water.density;
   for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
     s.position.push_back({p.x[i], p.y[i]});
-    s.material.push_back(p.material[i]);
+    double share = p.material[i] == compare::kSand ? 1.0 : 0.0;
+    if (fractions && share == 0.0 && span > 0.0)
+      share = std::clamp((p.rho[i] - scene.water.density) / span, 0.0, 1.0);
+    s.sand_share.push_back(share);
   }
   return s;
 }
 
 constexpr const char* kSeriesHeader =
     "t,front_x,overflow_volume,overflow_sand_volume,height_left,lost,particles,fluid_volume,kinetic_energy,"
-    "max_speed,steps,dt,ppe_iterations,surface_particles,wall_crossings\n";
+    "max_speed,steps,dt,ppe_iterations,surface_particles,wall_crossings,sand_volume\n";
 
 }  // namespace
 
@@ -88,12 +96,12 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
     const auto m = compare::measureParticles(sampleOf(sim), scene.probes);
     const auto& tot = sim.totals();
     const std::string row =
-        fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{},{:.4g},{:.4g},{},{}\n",
+        fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{},{:.4g},{:.4g},{},{},{:.10g}\n",
                     sim.time(), m.front_x, m.overflow_volume, m.overflow_sand_volume, m.height_left,
                     tot.lost_water + tot.lost_sand, p.fluidCount(), m.fluid_volume, sim.kineticEnergy(),
                     sim.maxSpeed(), tot.steps, acc.dt,
                     acc.steps ? static_cast<double>(acc.ppe_iterations) / acc.steps : 0.0, acc.surface,
-                    tot.wall_crossings);
+                    tot.wall_crossings, m.sand_volume);
     series << row;
     series.flush();
     progress_state.series_bytes += row.size();

@@ -3,8 +3,9 @@
 
   render_sand_study.py --scene SCENE --study DIR --out DIR
 
-Input (written by scripts/sand_study.sh): DIR/mps/results.csv (the density-only sweep), DIR/mps_drag/results.csv
-(the same with the sand_drag effect, optional), DIR/foam/results.csv (interFoam, pure water, optional), the runs'
+Input (written by scripts/sand_study.sh): DIR/mps/results.csv (the density-only sweep), DIR/mps_grain/results.csv
+(the same with the grain-size effect sand_drift, sand carried as a grain
+volume fraction, optional), DIR/foam/results.csv (interFoam, pure water, optional), the runs'
 series.csv and snapshots, DIR/timings.txt. The overflow q and its sand part are the comparator's (compare/,
 written into every series.csv); this script only divides and plots them:
   q0 = the initial column volume per unit width (column.width * H), gamma' = overflow_sand_volume / overflow_volume.
@@ -29,6 +30,8 @@ import numpy as np  # noqa: E402
 
 WATER = "#1f77b4"
 SAND = "#8c564b"
+FRACTION_MAP = matplotlib.colors.LinearSegmentedColormap.from_list("water_sand", [WATER, SAND])
+RHO_WATER, RHO_SAND = 1000.0, 2650.0  # replaced by the scene's densities in main()
 H_COLOURS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"]
 
 
@@ -170,8 +173,16 @@ def figure_snapshots(sweep_all, h, gammas, times, path, label):
             ts, f = min(snaps, key=lambda s: abs(s[0] - t))
             m = meshio.read(os.path.join(run["dir"], f))
             sand = m.point_data["material"].astype(int) == 1
-            ax.scatter(m.points[~sand, 0], m.points[~sand, 1], c=WATER, s=0.5, linewidths=0)
-            ax.scatter(m.points[sand, 0], m.points[sand, 1], c=SAND, s=1.2, linewidths=0)
+            fluid = m.point_data["kind"].astype(int) == 0
+            rho = m.point_data["density"]
+            if not sand.any() and fluid.any() and rho[fluid].max() > rho[fluid].min():
+                # Sand carried as a grain fraction (sand_drift): colour each particle by its fraction.
+                share = np.clip((rho - RHO_WATER) / (RHO_SAND - RHO_WATER), 0.0, 1.0)
+                ax.scatter(m.points[fluid, 0], m.points[fluid, 1], c=share[fluid], cmap=FRACTION_MAP, vmin=0.0,
+                           vmax=1.0, s=0.5, linewidths=0)
+            else:
+                ax.scatter(m.points[~sand, 0], m.points[~sand, 1], c=WATER, s=0.5, linewidths=0)
+                ax.scatter(m.points[sand, 0], m.points[sand, 1], c=SAND, s=1.2, linewidths=0)
             ax.set_title("gamma = %.1f, t = %.2f s%s" % (g, ts, " (run failed later)" if failed else ""), fontsize=8)
     fig.suptitle("%s, H = %.2f m: water (blue), sand (brown), walls (grey)" % (label, h), fontsize=9)
     fig.tight_layout()
@@ -208,7 +219,7 @@ def colour_function(heights):
     return lambda h: H_COLOURS[hs.index(h) % len(H_COLOURS)] if h in hs else "k"
 
 
-def figure_q(mps, drag, foam, mixture, failed, path):
+def figure_q(mps, grain, foam, mixture, failed, path):
     """failed: {label: {(H, gamma): record}} of the runs that did not complete."""
     fig, ax = plt.subplots(figsize=(7.0, 5.8))
     all_h = sorted(set(heights_of(mps)) | {k[0] for f in failed.values() for k in f} | {k[0] for k in foam}
@@ -221,11 +232,11 @@ def figure_q(mps, drag, foam, mixture, failed, path):
         gs = gammas_of(mps, h)
         if gs:
             ax.plot(gs, [mps[(h, g)]["q_rel"] for g in gs], "o-", color=c, label="MPS H = %.2f m" % h)
-        if drag:
-            gd = gammas_of(drag, h)
+        if grain:
+            gd = gammas_of(grain, h)
             if gd:
-                ax.plot(gd, [drag[(h, g)]["q_rel"] for g in gd], "s--", mfc="none", color=c,
-                        label="MPS + sand_drag H = %.2f m" % h)
+                ax.plot(gd, [grain[(h, g)]["q_rel"] for g in gd], "s--", mfc="none", color=c,
+                        label="MPS + sand_drift H = %.2f m" % h)
         if foam and (h, 0.0) in foam:
             ax.axhline(foam[(h, 0.0)]["q_rel"], color=c, ls=":", lw=1.5)
             ax.plot([0.0], [foam[(h, 0.0)]["q_rel"]], "*", ms=11, color=c,
@@ -245,7 +256,7 @@ def figure_q(mps, drag, foam, mixture, failed, path):
     plt.close(fig)
 
 
-def figure_gamma_prime(mps, drag, failed, path):
+def figure_gamma_prime(mps, grain, failed, path):
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ax.plot([0, 0.5], [0, 0.5], color="0.5", lw=0.8, label="gamma' = gamma")
     all_h = sorted(set(heights_of(mps)) | {k[0] for f in failed.values() for k in f})
@@ -256,11 +267,11 @@ def figure_gamma_prime(mps, drag, failed, path):
         c = colour_of(h)
         gs = gammas_of(mps, h)
         ax.plot(gs, [mps[(h, g)]["gamma_prime"] for g in gs], "o-", color=c, label="MPS H = %.2f m" % h)
-        if drag:
-            gd = gammas_of(drag, h)
+        if grain:
+            gd = gammas_of(grain, h)
             if gd:
-                ax.plot(gd, [drag[(h, g)]["gamma_prime"] for g in gd], "s--", mfc="none", color=c,
-                        label="+ sand_drag H = %.2f m" % h)
+                ax.plot(gd, [grain[(h, g)]["gamma_prime"] for g in gd], "s--", mfc="none", color=c,
+                        label="+ sand_drift H = %.2f m" % h)
     ax.set_xlabel("sand fraction of the column gamma")
     ax.set_ylabel("sand fraction of the overflow gamma'")
     finish(fig, ax, "Fig. 5: sand fraction of the overflow against that of the column", path)
@@ -343,12 +354,16 @@ def main():
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    global RHO_WATER, RHO_SAND
     with open(a.scene, "rb") as f:
-        width = tomllib.load(f)["column"]["width"]
+        scene = tomllib.load(f)
+    width = scene["column"]["width"]
+    RHO_WATER = scene["materials"]["water"]["density"]
+    RHO_SAND = scene["materials"].get("sand", {}).get("density", RHO_SAND)
     mps_all = load_sweep(os.path.join(a.study, "mps"), width)
     if mps_all is None:
         raise SystemExit("no MPS sweep in %s/mps" % a.study)
-    drag_all = load_sweep(os.path.join(a.study, "mps_drag"), width)
+    grain_all = load_sweep(os.path.join(a.study, "mps_grain"), width)
     foam_all = load_sweep(os.path.join(a.study, "foam"), width)
     mixture_all = {}
     mixture_root = os.path.join(a.study, "foam_mixture")
@@ -359,11 +374,11 @@ def main():
                 for (h, _), rec in (load_sweep(os.path.join(mixture_root, name), width) or {}).items():
                     rec["gamma"] = g
                     mixture_all[(h, g)] = rec
-    mps, drag, foam = completed(mps_all), completed(drag_all), completed(foam_all)
+    mps, grain, foam = completed(mps_all), completed(grain_all), completed(foam_all)
     mixture = completed(mixture_all)
     # Every run that did not complete, by part of the study, with the solver's reason: in the tables (their
     # cells say "failed"), in the figures (crosses on the gamma axis) and in a table of their own.
-    failed_parts = {"MPS": failed_of(mps_all), "MPS + sand_drag": failed_of(drag_all),
+    failed_parts = {"MPS": failed_of(mps_all), "MPS + sand_drift": failed_of(grain_all),
                     "interFoam": failed_of(foam_all), "interFoam mixture": failed_of(mixture_all)}
     failed_parts = {k: v for k, v in failed_parts.items() if v}
     failed_mark = " (failed runs: crosses on the gamma axis, see 'Failed runs')" if failed_parts else ""
@@ -372,14 +387,15 @@ def main():
     if figure_snapshots(mps_all, 0.10, [0.0, 0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
                         os.path.join(a.out, "fig3_snapshots.png"), "Fig. 3: run-up, MPS (density only)"):
         figures.append(("fig3_snapshots.png", "Fig. 3: run-up at gamma = 0 and 0.3 (H = 0.10 m, MPS, density only)"))
-    if drag_all and figure_snapshots({**mps_all, **drag_all}, 0.10, [0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
-                                     os.path.join(a.out, "fig3b_snapshots_drag.png"), "MPS + sand_drag"):
-        figures.append(("fig3b_snapshots_drag.png", "The same at gamma = 0.3 with the sand_drag effect"))
-    figure_q(mps, drag, foam, mixture, {k: v for k, v in failed_parts.items() if k != "interFoam mixture"},
+    if grain_all and figure_snapshots({**mps_all, **grain_all}, 0.10, [0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
+                                     os.path.join(a.out, "fig3b_snapshots_grain.png"), "MPS + sand_drift (sand fraction, brown = sand)"):
+        figures.append(("fig3b_snapshots_grain.png", "The same at gamma = 0.3 with the grain-size effect sand_drift "
+                        "(every particle carries sand as a grain fraction, colour from water to sand by its fraction)"))
+    figure_q(mps, grain, foam, mixture, {k: v for k, v in failed_parts.items() if k != "interFoam mixture"},
              os.path.join(a.out, "fig4_q_vs_gamma.png"))
     figures.append(("fig4_q_vs_gamma.png", "Fig. 4: q/q0 against gamma for each H; interFoam pure water (stars, dotted) "
                     "and homogeneous mixture (triangles)" + failed_mark))
-    figure_gamma_prime(mps, drag, {k: v for k, v in failed_parts.items() if k.startswith("MPS")},
+    figure_gamma_prime(mps, grain, {k: v for k, v in failed_parts.items() if k.startswith("MPS")},
                        os.path.join(a.out, "fig5_gamma_prime.png"))
     figures.append(("fig5_gamma_prime.png", "Fig. 5: gamma' against gamma for each H" + failed_mark))
     if any(k[0] == 0.10 for k in mps_all):
@@ -422,18 +438,19 @@ def main():
             rows.append(", ".join(parts_))
         find.append("**Cross-code check for sand (interFoam, column as a homogeneous mixture of density (1 - gamma) "
                     "1000 + gamma 2650 kg/m3, no slip between sand and water).** %s." % "; ".join(rows))
-    paired = [k for k in drag if k in mps]
+    paired = [k for k in grain if k in mps]
     if paired:
-        dq = [(drag[k]["q_rel"] - mps[k]["q_rel"]) / mps[k]["q_rel"] for k in paired]
-        dg = [drag[k]["gamma_prime"] - mps[k]["gamma_prime"] for k in paired]
-        gd = {h: [drag[(h, g)]["gamma_prime"] / g for g in gammas_of(drag, h)] for h in heights_of(drag)}
-        find.append("**With the grain-size drag (sand_drag).** Relative to the density-only runs (%d pairs), q "
+        dq = [(grain[k]["q_rel"] - mps[k]["q_rel"]) / mps[k]["q_rel"] for k in paired]
+        dg = [grain[k]["gamma_prime"] - mps[k]["gamma_prime"] for k in paired]
+        gd = {h: [grain[(h, g)]["gamma_prime"] / g for g in gammas_of(grain, h)] for h in heights_of(grain)}
+        find.append("**With the grain size (sand_drift: sand as a grain volume fraction settling through the water at the "
+                    "Richardson-Zaki velocity).** Relative to the density-only runs (%d pairs), q "
                     "changes by %+.1f %% to %+.1f %% (mean %+.1f %%) and gamma' by %+.3f to %+.3f (mean %+.3f); "
-                    "gamma'/gamma with drag ranges over %s."
+                    "gamma'/gamma with it ranges over %s."
                     % (len(paired), 100 * min(dq), 100 * max(dq), 100 * float(np.mean(dq)), min(dg), max(dg),
                        float(np.mean(dg)),
                        ", ".join("%.2f .. %.2f at H = %.2f m" % (min(v), max(v), h) for h, v in gd.items())))
-    all_runs = list(mps.values()) + list(drag.values())
+    all_runs = list(mps.values()) + list(grain.values())
     if all_runs:
         worst = max(all_runs, key=lambda r: r["balance"])
         find.append("**Volume balance.** Worst |V(end) - V(0)| / V(0) over the %d completed MPS runs: %.3f %% (H = "
@@ -457,11 +474,11 @@ def main():
             return form % sweep[k][key] if sweep[k]["status"] == "completed" else sweep[k]["status"]
         return "-"
 
-    def drag_rows():
+    def grain_rows():
         return [["%.2f" % h, "%.1f" % g, value(mps_all, (h, g), "q_rel", "%.4f"),
-                 value(drag_all, (h, g), "q_rel", "%.4f"), value(mps_all, (h, g), "gamma_prime", "%.3f"),
-                 value(drag_all, (h, g), "gamma_prime", "%.3f")]
-                for h in heights_of(drag_all) for g in gammas_of(drag_all, h)]
+                 value(grain_all, (h, g), "q_rel", "%.4f"), value(mps_all, (h, g), "gamma_prime", "%.3f"),
+                 value(grain_all, (h, g), "gamma_prime", "%.3f")]
+                for h in heights_of(grain_all) for g in gammas_of(grain_all, h)]
 
     cost_rows = [["%.2f" % r["H"], "%.1f" % r["gamma"], str(r["elements"]), str(r["steps"]), "%.0f" % r["wall"],
                   "%.3f" % (100 * r["balance"]), "%d" % r["lost"]] for r in sorted(mps.values(), key=lambda r: (r["H"], r["gamma"]))]
@@ -478,9 +495,9 @@ def main():
                          value(mixture_all, (h, g), "q_rel", "%.4f"), value(mps_all, (h, g), "q_rel", "%.4f"),
                          value(mixture_all, (h, g), "wall", "%.0f")]
                         for (h, g) in sorted(mixture_all)]))
-    if drag_all:
-        tables.append(("sand_drag against density only", ["H", "gamma", "q/q0", "q/q0 drag", "gamma'", "gamma' drag"],
-                       drag_rows()))
+    if grain_all:
+        tables.append(("sand_drift (grain size) against density only", ["H", "gamma", "q/q0", "q/q0 sand_drift", "gamma'", "gamma' sand_drift"],
+                       grain_rows()))
     if failed_rows:
         tables.append(("Failed runs", ["part", "H", "gamma", "status", "t [s]", "reason (solver or log)"],
                        failed_rows))

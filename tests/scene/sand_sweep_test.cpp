@@ -89,3 +89,31 @@ TEST(SandSweep, TakesAFinishedInterFoamRunAsCompleted) {
   EXPECT_EQ(row.rfind("0.10,completed,6755,4119,", 0), 0u) << row;
   EXPECT_NE(row.find(",0.018,"), std::string::npos) << row;
 }
+
+// Sand carried as a grain fraction (sand_carrier = "fraction", the sand_drift effect; the study's grain-size
+// sweep): every particle holds part of the sand, so the overflow's sand is the sum of its particles' fractions.
+// Before, only particles of solid sand were counted and such a run reported no sand in the overflow. Asserts: the
+// sand in the fluid is conserved (sand_drift exchanges it between pairs; no particle is lost here), the overflow
+// holds sand, and its fraction gamma' lies near the column's gamma (the grains, d = 0.2 mm, settle at 0.025 m/s
+// relative to the water: about 3 mm in the 0.1 s the front needs to the crest).
+TEST(SandSweepMps, SandCarriedAsAFractionIsCountedInTheOverflow) {
+  const double gamma = 0.3, h = 0.10;
+  std::filesystem::path dir;
+  const auto run = test::runScene(
+      "runup_sand.toml", "sand_fraction_overflow",
+      {"mps.l0=0.01", fmt::format("column.height={}", h), fmt::format("column.sand_fraction={}", gamma),
+       "column.sand_carrier=\"fraction\"", "materials.sand.grain_diameter=0.0002",
+       R"(scene.effects=["multi_density", "gravity", "viscosity", "collision", "surface_pnd", "pressure", "sand_drift", "lost_particles"])"},
+      &dir);
+  ASSERT_EQ(run["status"], "completed");
+  const auto s = compare::readCsv(dir / "series.csv");
+  ASSERT_EQ(s.at("lost").back(), 0.0);
+  const double sand0 = s.at("sand_volume").front(), q = s.at("overflow_volume").back();
+  EXPECT_NEAR(sand0, gamma * s.at("fluid_volume").front(), 1e-9 * sand0);
+  for (double v : s.at("sand_volume")) EXPECT_NEAR(v, sand0, 1e-9 * sand0);
+  ASSERT_GT(q, 0.0);
+  const double gamma_prime = s.at("overflow_sand_volume").back() / q;
+  std::printf("fraction-carried sand, H = %.2f m, gamma = %.1f: q/q0 = %.4f, gamma' = %.4f\n", h, gamma,
+              q / (0.4 * h), gamma_prime);
+  EXPECT_NEAR(gamma_prime, gamma, 0.1 * gamma);
+}
