@@ -5,13 +5,16 @@
 // Run: build/bench/mpsv_bench [--benchmark_filter=...]; OMP_DYNAMIC=false OMP_NUM_THREADS=1 or 2 for the thread
 // speed-up; bench/step_scaling.sh fits the scaling exponent and the speed-up from BM_Step.
 // MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner=amg).
-// BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG.
+// BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG, whose options
+// MPSV_AMG_OPTIONS="strength=0.05;sweeps=1;weight=1.333;coarsest=100" overrides (to compare variants).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "mps/amg.hpp"
@@ -45,6 +48,30 @@ mps::Simulation& damBreak(int n) {
     for (int k = 0; k < 20; ++k) sim->step(1.0);
   }
   return *sim;
+}
+
+// AmgOptions from MPSV_AMG_OPTIONS (see the file comment); the defaults where unset.
+mps::AmgOptions amgOptions() {
+  mps::AmgOptions o;
+  const char* env = std::getenv("MPSV_AMG_OPTIONS");
+  if (!env) return o;
+  const std::string all = env;
+  for (std::size_t from = 0; from < all.size();) {
+    const std::size_t to = std::min(all.find(';', from), all.size());
+    const std::string item = all.substr(from, to - from);
+    const std::size_t eq = item.find('=');
+    if (eq != std::string::npos) {
+      const std::string key = item.substr(0, eq);
+      const double v = std::stod(item.substr(eq + 1));
+      if (key == "strength") o.strength = v;
+      else if (key == "sweeps") o.smoothing_sweeps = static_cast<int>(v);
+      else if (key == "weight") o.smoother_weight = v;
+      else if (key == "coarsest") o.coarsest_unknowns = static_cast<int>(v);
+      else throw std::invalid_argument("MPSV_AMG_OPTIONS: unknown key " + key);
+    }
+    from = to + 1;
+  }
+  return o;
 }
 
 // L/n giving about 1e3, 1e4 and 1e5 particles (2 n^2 fluid plus about 50 n wall and dummy particles).
@@ -167,7 +194,7 @@ void BM_PpeSolve(benchmark::State& state) {
   mps::PpeResult r;
   std::unique_ptr<mps::Preconditioner> m;
   if (state.range(1) == 0) m = std::make_unique<mps::ZeroFillIncompleteCholesky>(2);
-  else m = std::make_unique<mps::SmoothedAggregationAmg>();
+  else m = std::make_unique<mps::SmoothedAggregationAmg>(amgOptions());
   double ic = 0.0, cg = 0.0;
   for (auto _ : state) {
     r = f.solve(sim, ppe, m.get());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace mpsv::mps {
 namespace {
@@ -38,22 +39,46 @@ void residualOf(const CsrMatrix& a, const Eigen::VectorXd& b, const Eigen::Vecto
   }
 }
 
+// The transpose, in parallel: each thread takes a contiguous block of rows, counts its entries per column, and
+// writes them after those of the blocks before it, so every transposed row comes out sorted and the result is the
+// same whatever the thread count.
 CsrMatrix transposeOf(const CsrMatrix& m) {
   CsrMatrix t;
   t.rows = m.cols;
   t.cols = m.rows;
   t.outer.assign(t.rows + 1, 0);
-  for (int c : m.inner) ++t.outer[c + 1];
-  for (long r = 0; r < t.rows; ++r) t.outer[r + 1] += t.outer[r];
   t.inner.resize(m.inner.size());
   t.value.resize(m.value.size());
-  std::vector<int> next(t.outer.begin(), t.outer.end() - 1);
-  for (long r = 0; r < m.rows; ++r)  // rows in order, so every transposed row comes out sorted
-    for (int p = m.outer[r]; p < m.outer[r + 1]; ++p) {
-      const int q = next[m.inner[p]]++;
-      t.inner[q] = static_cast<int>(r);
-      t.value[q] = m.value[p];
+  std::vector<std::vector<int>> next;  // per thread: where its next entry of each column goes
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+#pragma omp single
+    next.assign(threads, std::vector<int>(t.rows, 0));
+    const long r0 = m.rows * me / threads, r1 = m.rows * (me + 1) / threads;
+    std::vector<int>& mine = next[me];
+    for (long r = r0; r < r1; ++r)
+      for (int p = m.outer[r]; p < m.outer[r + 1]; ++p) ++mine[m.inner[p]];
+#pragma omp barrier
+#pragma omp single
+    {
+      for (long c = 0; c < t.rows; ++c) {
+        int start = t.outer[c];
+        for (int k = 0; k < threads; ++k) {
+          const int count = next[k][c];
+          next[k][c] = start;
+          start += count;
+        }
+        t.outer[c + 1] = start;
+      }
     }
+    for (long r = r0; r < r1; ++r)
+      for (int p = m.outer[r]; p < m.outer[r + 1]; ++p) {
+        const int q = mine[m.inner[p]]++;
+        t.inner[q] = static_cast<int>(r);
+        t.value[q] = m.value[p];
+      }
+  }
   return t;
 }
 
@@ -116,7 +141,9 @@ CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
 
 Eigen::VectorXd diagonalOf(const CsrMatrix& a) {
   Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows);
-  for (long r = 0; r < a.rows; ++r)
+  const long rows = a.rows;
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r)
     for (int p = a.outer[r]; p < a.outer[r + 1]; ++p)
       if (a.inner[p] == r) d[r] = a.value[p];
   return d;
@@ -126,7 +153,9 @@ Eigen::VectorXd diagonalOf(const CsrMatrix& a) {
 // weight taken from it never makes the smoother diverge).
 double gershgorinBound(const CsrMatrix& a, const Eigen::VectorXd& diag) {
   double bound = 0.0;
-  for (long r = 0; r < a.rows; ++r) {
+  const long rows = a.rows;
+#pragma omp parallel for schedule(static) reduction(max : bound)
+  for (long r = 0; r < rows; ++r) {
     double s = 0.0;
     for (int p = a.outer[r]; p < a.outer[r + 1]; ++p) s += std::abs(a.value[p]);
     bound = std::max(bound, s / diag[r]);
@@ -146,6 +175,7 @@ int aggregate(const CsrMatrix& a, const std::vector<char>& strong, std::vector<i
   const double* value = a.value.data();
   aggregate_of.assign(n, -1);
   std::vector<char> has_strong(n, 0);
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i)
     for (int p = outer[i]; p < outer[i + 1]; ++p) has_strong[i] |= strong[p];
   int count = 0;
@@ -190,6 +220,7 @@ CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& stro
   const double* value = a.value.data();
   Eigen::VectorXd filtered_diag(n);
   double bound = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : bound)
   for (long i = 0; i < n; ++i) {
     double own = 0.0, lumped = 0.0, off = 0.0;
     for (int p = outer[i]; p < outer[i + 1]; ++p) {
@@ -206,11 +237,13 @@ CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& stro
   // Row i of P has at most one entry per aggregate among i and its strong neighbours: fill rows at that bound in
   // parallel, then compact.
   std::vector<int> bound_start(n + 1, 0);
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     int count = 1;
     for (int p = outer[i]; p < outer[i + 1]; ++p) count += strong[p];
-    bound_start[i + 1] = bound_start[i] + count;
+    bound_start[i + 1] = count;
   }
+  for (long i = 0; i < n; ++i) bound_start[i + 1] += bound_start[i];
   std::vector<int> cols(bound_start[n]), used(n, 0);
   std::vector<double> vals(bound_start[n]);
 #pragma omp parallel for schedule(static)
@@ -249,6 +282,7 @@ CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& stro
   for (long i = 0; i < n; ++i) prolongation.outer[i + 1] = prolongation.outer[i] + used[i];
   prolongation.inner.resize(prolongation.outer[n]);
   prolongation.value.resize(prolongation.outer[n]);
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     std::copy_n(cols.begin() + bound_start[i], used[i], prolongation.inner.begin() + prolongation.outer[i]);
     std::copy_n(vals.begin() + bound_start[i], used[i], prolongation.value.begin() + prolongation.outer[i]);
@@ -316,24 +350,54 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
     x = coarsest_.rows() > 0 ? Eigen::VectorXd(coarse_solver_.solve(b)) : Eigen::VectorXd();
     return;
   }
+  // Every loop below is one parallel region that does what would otherwise take two (the fork-joins, not the
+  // arithmetic, limit the speed-up of the small levels); the operations and their order are those of the plain
+  // sweeps, so the result is the same bit for bit.
   const Level& level = levels_[l];
   const auto n = static_cast<long>(b.size());
   const double* w = level.omega_over_diag.data();
+  const int* outer = level.a.outer.data();
+  const int* inner = level.a.inner.data();
+  const double* value = level.a.value.data();
   x.resize(n);
+  level.residual.resize(n);
+  level.swept.resize(n);
+  // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly.
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) x[i] = w[i] * b[i];  // the first sweep from x = 0
+  for (long i = 0; i < n; ++i) {
+    double s = b[i];
+    for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * (w[inner[p]] * b[inner[p]]);
+    x[i] = w[i] * b[i];
+    level.residual[i] = s;
+  }
+  // Jacobi sweep x <- x + w (b - A x), out of place.
   auto sweep = [&] {
-    residualOf(level.a, b, x, level.residual);
+    const double* xs = x.data();
+    double* out = level.swept.data();
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) x[i] += w[i] * level.residual[i];
+    for (long i = 0; i < n; ++i) {
+      double s = b[i];
+      for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * xs[inner[p]];
+      out[i] = xs[i] + w[i] * s;
+    }
+    x.swap(level.swept);
   };
-  for (int s = 1; s < options_.smoothing_sweeps; ++s) sweep();
-  residualOf(level.a, b, x, level.residual);
+  for (int s = 1; s < options_.smoothing_sweeps; ++s) {
+    sweep();
+    residualOf(level.a, b, x, level.residual);
+  }
   multiply(level.restriction, level.residual, level.coarse_rhs);
   cycle(l + 1, level.coarse_rhs, level.coarse_x);
-  multiply(level.prolongation, level.coarse_x, level.residual);  // the correction, in the residual's space
+  {  // x += P e, the coarse correction
+    const CsrMatrix& pm = level.prolongation;
+    const double* e = level.coarse_x.data();
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) x[i] += level.residual[i];
+    for (long i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (int p = pm.outer[i]; p < pm.outer[i + 1]; ++p) s += pm.value[p] * e[pm.inner[p]];
+      x[i] += s;
+    }
+  }
   for (int s = 0; s < options_.smoothing_sweeps; ++s) sweep();
 }
 

@@ -58,7 +58,7 @@ class SmoothedAggregationAmg : public Preconditioner {
     CsrMatrix restriction;              // its transpose
     Eigen::VectorXd omega_over_diag;  // the Jacobi step omega / a_ii
     // Work space of the cycle.
-    mutable Eigen::VectorXd residual, coarse_rhs, coarse_x;
+    mutable Eigen::VectorXd residual, coarse_rhs, coarse_x, swept;
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 

@@ -7,7 +7,9 @@
 namespace mpsv::mps {
 namespace {
 
-constexpr Eigen::Index kChunk = 2048;  // reduction chunk: fixed, so sums do not depend on the thread count
+// Reduction chunk: fixed, so sums do not depend on the thread count; small, so that a few thousand unknowns still
+// split evenly between the threads (2048 left 4 096 of 4 500 rows of the fused product on one of two threads).
+constexpr Eigen::Index kChunk = 256;
 
 double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<double>& partial) {
   const Eigen::Index n = u.size(), chunks = (n + kChunk - 1) / kChunk;
@@ -36,6 +38,52 @@ void multiply(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x, Ei
     for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
     y[r] = s;
   }
+}
+
+// q = A p and the dot product p.q in one parallel region (chunks as in dot, so the sum is the same).
+double multiplyDot(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& p, Eigen::VectorXd& q,
+                   std::vector<double>& partial) {
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
+  const Eigen::Index n = p.size(), chunks = (n + kChunk - 1) / kChunk;
+  partial.assign(chunks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < chunks; ++c) {
+    const Eigen::Index end = std::min(n, (c + 1) * kChunk);
+    double d = 0.0;
+    for (Eigen::Index r = c * kChunk; r < end; ++r) {
+      double s = 0.0;
+      for (int k = outer[r]; k < outer[r + 1]; ++k) s += value[k] * p[inner[k]];
+      q[r] = s;
+      d += p[r] * s;
+    }
+    partial[c] = d;
+  }
+  double d = 0.0;
+  for (double v : partial) d += v;
+  return d;
+}
+
+// x += alpha p, r -= alpha q and the new r.r in one parallel region.
+double updateAndNorm(double alpha, const Eigen::VectorXd& p, const Eigen::VectorXd& q, Eigen::VectorXd& x,
+                     Eigen::VectorXd& r, std::vector<double>& partial) {
+  const Eigen::Index n = p.size(), chunks = (n + kChunk - 1) / kChunk;
+  partial.assign(chunks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < chunks; ++c) {
+    const Eigen::Index end = std::min(n, (c + 1) * kChunk);
+    double d = 0.0;
+    for (Eigen::Index i = c * kChunk; i < end; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      d += r[i] * r[i];
+    }
+    partial[c] = d;
+  }
+  double d = 0.0;
+  for (double v : partial) d += v;
+  return d;
 }
 
 }  // namespace
@@ -68,15 +116,9 @@ CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, c
   double rz = dot(r, z, partial);
   int it = 0;
   while (it < max_iterations) {
-    multiply(a, p, q);
-    const double alpha = rz / dot(p, q, partial);
-#pragma omp parallel for schedule(static)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      x[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-    }
+    const double alpha = rz / multiplyDot(a, p, q, partial);
     ++it;
-    r_norm2 = dot(r, r, partial);
+    r_norm2 = updateAndNorm(alpha, p, q, x, r, partial);
     if (!std::isfinite(r_norm2) || r_norm2 <= threshold2) break;
     m.apply(r, z);
     const double rz_new = dot(r, z, partial);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "tests/hard/hard_case.hpp"
 #include "tests/foam/foam_test_util.hpp"
 
 namespace mpsv::foamhard {
@@ -28,12 +29,8 @@ inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume with
 inline constexpr double kNoFlux = 1e-12;                                  // of V0
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // (NAN is a float)
 
-// The dam-break tank with its walls raised from 4L to the scene's domain top (8L), as high as MPS particles may
-// fly: after the impact the jet runs up the right wall past 4L, and over the 4L mesh's open top it would leave
-// (3.4 % of the water by t = 2 s at 10 cells per L), while in MPS it stays in the domain and falls back. Over
-// 8L still 1.7e-4 of it leaves by t = 2 s: water smeared into the air (alpha well below 0.5) carried out.
-inline constexpr const char* kTallTank =
-    "walls=[{name = \"tank\", points = [[0.0, 1.168], [0.0, 0.0], [0.584, 0.0], [0.584, 1.168]], pressure_layers = 1}]";
+// The tall dam-break tank of the sloshing case, shared with the MPS case (tests/hard/hard_case.hpp).
+inline constexpr const char* kTallTank = hard::kTallDamBreakTank;
 
 struct FoamHardCase {
   std::string name;

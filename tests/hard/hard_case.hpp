@@ -23,6 +23,15 @@
 
 namespace mpsv::hard {
 
+// The dam-break tank with its walls raised from 4L to the scene's domain top (8L), for the impact and sloshing
+// case in both codes: after the impact the jet runs up the right wall past 4L. Over the 4L walls interFoam's open
+// top let 3.4 % of the water leave by t = 2 s at 10 cells per L, and MPS lost 2 particles over the right wall top
+// in 10 s at L/40 (session 3); with the walls as high as the domain the case tests the sloshing, not the splash.
+// In interFoam still 1.7e-4 of the water leaves over 8L by t = 2 s: water smeared into the air (alpha well below
+// 0.5) carried out.
+inline constexpr const char* kTallDamBreakTank =
+    "walls=[{name = \"tank\", points = [[0.0, 1.168], [0.0, 0.0], [0.584, 0.0], [0.584, 1.168]], pressure_layers = 1}]";
+
 struct HardCase {
   std::string name;
   std::string scene;  // file in scenes/

@@ -1,6 +1,5 @@
 // The fast subset of the hard-case suite (tests/hard), in the default suite: the same checks on coarse versions of
-// the cases (72 s together on one thread of the loaded 2-core machine). The sloshing case fails today and is in
-// tests/open/sloshing_test.cpp.
+// the cases.
 #include "../hard/hard_case.hpp"
 
 using namespace mpsv;
@@ -27,4 +26,12 @@ TEST(HardSubset, RunupSandH020Gamma05Coarse) {
   runAndExpect({"subset_runup_sand_H0.20_gamma0.5_l0.01", "runup_sand.toml",
                 {"mps.l0=0.01", "foam.cell=0.01", "column.height=0.2", "column.sand_fraction=0.5", "time.end=2.0"},
                 0.01});
+}
+
+// The impact on the right wall and the sloshing after it, at L/20 to t = 3 s in the tall tank of the hard case.
+// Before the scene's source was "hs_ecs_lattice" this stopped (energy created where the returning wave plunges:
+// the published HS constant inflated the near-surface pressure by 1.42; bench/energy_audit.cpp).
+TEST(HardSubset, DamBreakL20ImpactAndSloshing) {
+  runAndExpect({"subset_dam_break_L20_slosh_3s", "dam_break.toml",
+                {"mps.l0=0.0073", "time.end=3.0", hard::kTallDamBreakTank}});
 }
