@@ -2,9 +2,10 @@
 # Step-time scaling of the MPS solver with particle count and its 1-to-2-thread speed-up, measured in one run:
 # for each resolution of BM_Step (about 1e3, 1e4, 1e5 particles; bench/kernels_bench.cpp) one process on 1
 # thread and one on 2 threads, alternating, so that a change of machine load hits both thread counts alike.
-# Prints per size the step time and the stage shares, the exponent p of t_step ~ N^p (least squares of log t
-# against log N) for each thread count, and the speed-up t(1)/t(2) per size. Raw JSON goes to OUTDIR.
-# Usage: [MPSV_BENCH_SET="mps.preconditioner=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
+# Prints per size the median step time over REPEATS rounds and the stage shares, the exponent p of t_step ~ N^p
+# (least squares of log t against log N) for each thread count, and the speed-up t(1)/t(2) per size. Raw JSON goes
+# to OUTDIR.
+# Usage: [REPEATS=3] [MPSV_BENCH_SET="mps.preconditioner=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
 # mpsv_bench target; MPSV_BENCH_SET overrides scene keys, e.g. the preconditioner, default AMG)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,11 +16,16 @@ bin=$build/bench/mpsv_bench
 mkdir -p "$out"
 echo "load before: $(uptime)"
 echo "scene overrides (MPSV_BENCH_SET): ${MPSV_BENCH_SET:-none}"
-for n in 13 59 212; do
-  for threads in 1 2; do
-    OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_Step/$n/" \
-      --benchmark_format=json --benchmark_out="$out/step_n${n}_t${threads}.json" --benchmark_out_format=json \
-      > /dev/null
+# REPEATS rounds (default 3): a 1e3-particle step takes about a millisecond, so one process's 20 steps are easily
+# disturbed; each size and thread count is the median of the rounds.
+repeats=${REPEATS:-3}
+for ((round = 1; round <= repeats; round++)); do
+  for n in 13 59 212; do
+    for threads in 1 2; do
+      OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_Step/$n/" \
+        --benchmark_format=json --benchmark_out="$out/step_n${n}_t${threads}_r${round}.json" \
+        --benchmark_out_format=json > /dev/null
+    done
   done
 done
 echo "load after:  $(uptime)"
@@ -31,11 +37,13 @@ import glob, json, os, re, sys
 import numpy as np
 
 out = sys.argv[1]
-runs = {}
-for f in glob.glob(os.path.join(out, "step_n*_t*.json")):
-    n, t = map(int, re.search(r"step_n(\d+)_t(\d+)\.json", f).groups())
-    b = json.load(open(f))["benchmarks"][0]
-    runs[(n, t)] = b
+rounds = {}
+for f in glob.glob(os.path.join(out, "step_n*_t*_r*.json")):
+    n, t = map(int, re.search(r"step_n(\d+)_t(\d+)_r\d+\.json", f).groups())
+    rounds.setdefault((n, t), []).append(json.load(open(f))["benchmarks"][0])
+# The median round of each size and thread count (by step wall time) stands for it.
+runs = {k: sorted(v, key=lambda b: b["real_time"])[len(v) // 2] for k, v in rounds.items()}
+spread = {k: (min(b["real_time"] for b in v), max(b["real_time"] for b in v)) for k, v in rounds.items()}
 sizes = sorted({n for n, _ in runs})
 stage_keys = sorted({k for b in runs.values() for k in b if k.startswith("s_")})
 print("%-6s %9s %8s %12s %12s %12s %8s %6s  %s" % ("L/n", "particles", "fluid", "step_ms(1t)", "cpu_ms(1t)",
@@ -48,6 +56,8 @@ for n in sizes:
     print("L/%-4d %9d %8d %12.2f %12.2f %12.2f %7.2fx %6.1f  %s" % (n, one["particles"], one["fluid"], t1,
                                                                   one["cpu_time"], t2, t1 / t2, one["ppe_iterations"],
                                                                   shares))
+    print("       rounds: 1 thread %.2f .. %.2f ms, 2 threads %.2f .. %.2f ms (%d rounds)"
+          % (spread[(n, 1)] + spread[(n, 2)] + (len(rounds[(n, 1)]),)))
 for threads in (1, 2):
     N = np.array([runs[(n, threads)]["particles"] for n in sizes], float)
     t = np.array([runs[(n, threads)]["real_time"] for n in sizes], float)
