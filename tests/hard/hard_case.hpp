@@ -29,6 +29,10 @@ namespace mpsv::hard {
 // in 10 s at L/40 (session 3); with the walls as high as the domain the case tests the sloshing, not the splash.
 // In interFoam still 1.7e-4 of the water leaves over 8L by t = 2 s: water smeared into the air (alpha well below
 // 0.5) carried out.
+// Even over 8L the impact jet carries some water out: interFoam's counterpart loses Q/V0 = 1.4e-3 over the top in
+// 10 s (FoamHard.DamBreakImpactAndTenSecondsOfSloshing), so the MPS case allows that fraction of its particles to
+// leave, the reference code's own figure for the same scene and time.
+inline constexpr double kTallTankAllowedLoss = 1.4e-3;
 inline constexpr const char* kTallDamBreakTank =
     "walls=[{name = \"tank\", points = [[0.0, 1.168], [0.0, 0.0], [0.584, 0.0], [0.584, 1.168]], pressure_layers = 1}]";
 

@@ -33,5 +33,5 @@ TEST(HardSubset, RunupSandH020Gamma05Coarse) {
 // the published HS constant inflated the near-surface pressure by 1.42; bench/energy_audit.cpp).
 TEST(HardSubset, DamBreakL20ImpactAndSloshing) {
   runAndExpect({"subset_dam_break_L20_slosh_3s", "dam_break.toml",
-                {"mps.l0=0.0073", "time.end=3.0", hard::kTallDamBreakTank}});
+                {"mps.l0=0.0073", "time.end=3.0", hard::kTallDamBreakTank}, hard::kTallTankAllowedLoss});
 }
