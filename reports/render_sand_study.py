@@ -388,7 +388,7 @@ def main():
                         os.path.join(a.out, "fig3_snapshots.png"), "Fig. 3: run-up, MPS (density only)"):
         figures.append(("fig3_snapshots.png", "Fig. 3: run-up at gamma = 0 and 0.3 (H = 0.10 m, MPS, density only)"))
     if grain_all and figure_snapshots({**mps_all, **grain_all}, 0.10, [0.3], [0.3, 0.6, 0.9, 1.2, 2.0, 4.0],
-                                     os.path.join(a.out, "fig3b_snapshots_grain.png"), "MPS + sand_drift (sand fraction, brown = sand)"):
+                                     os.path.join(a.out, "fig3b_snapshots_grain.png"), "MPS + sand_drift"):
         figures.append(("fig3b_snapshots_grain.png", "The same at gamma = 0.3 with the grain-size effect sand_drift "
                         "(every particle carries sand as a grain fraction, colour from water to sand by its fraction)"))
     figure_q(mps, grain, foam, mixture, {k: v for k, v in failed_parts.items() if k != "interFoam mixture"},
