@@ -11,19 +11,25 @@ namespace {
 // split evenly between the threads (2048 left 4 096 of 4 500 rows of the fused product on one of two threads).
 constexpr Eigen::Index kChunk = 256;
 
-double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<double>& partial) {
-  const Eigen::Index n = u.size(), chunks = (n + kChunk - 1) / kChunk;
+// Sum over fixed chunks of [0, n): chunk_sum(begin, end) gives one chunk's part; the parts are added in chunk order,
+// so the sum does not depend on the thread count.
+template <class ChunkSum>
+double sumOverChunks(Eigen::Index n, std::vector<double>& partial, ChunkSum&& chunk_sum) {
+  const Eigen::Index chunks = (n + kChunk - 1) / kChunk;
   partial.assign(chunks, 0.0);
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < chunks; ++c) {
-    const Eigen::Index end = std::min(n, (c + 1) * kChunk);
-    double s = 0.0;
-    for (Eigen::Index i = c * kChunk; i < end; ++i) s += u[i] * v[i];
-    partial[c] = s;
-  }
+  for (Eigen::Index c = 0; c < chunks; ++c) partial[c] = chunk_sum(c * kChunk, std::min(n, (c + 1) * kChunk));
   double s = 0.0;
-  for (double p : partial) s += p;
+  for (double v : partial) s += v;
   return s;
+}
+
+double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<double>& partial) {
+  return sumOverChunks(u.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
+    double s = 0.0;
+    for (Eigen::Index i = begin; i < end; ++i) s += u[i] * v[i];
+    return s;
+  });
 }
 
 // y = A x, row by row (the symmetric column storage read as rows).
@@ -40,50 +46,36 @@ void multiply(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x, Ei
   }
 }
 
-// q = A p and the dot product p.q in one parallel region (chunks as in dot, so the sum is the same).
+// q = A p and the dot product p.q in one parallel region.
 double multiplyDot(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& p, Eigen::VectorXd& q,
                    std::vector<double>& partial) {
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const double* value = a.valuePtr();
-  const Eigen::Index n = p.size(), chunks = (n + kChunk - 1) / kChunk;
-  partial.assign(chunks, 0.0);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < chunks; ++c) {
-    const Eigen::Index end = std::min(n, (c + 1) * kChunk);
+  return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
-    for (Eigen::Index r = c * kChunk; r < end; ++r) {
+    for (Eigen::Index r = begin; r < end; ++r) {
       double s = 0.0;
       for (int k = outer[r]; k < outer[r + 1]; ++k) s += value[k] * p[inner[k]];
       q[r] = s;
       d += p[r] * s;
     }
-    partial[c] = d;
-  }
-  double d = 0.0;
-  for (double v : partial) d += v;
-  return d;
+    return d;
+  });
 }
 
 // x += alpha p, r -= alpha q and the new r.r in one parallel region.
 double updateAndNorm(double alpha, const Eigen::VectorXd& p, const Eigen::VectorXd& q, Eigen::VectorXd& x,
                      Eigen::VectorXd& r, std::vector<double>& partial) {
-  const Eigen::Index n = p.size(), chunks = (n + kChunk - 1) / kChunk;
-  partial.assign(chunks, 0.0);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < chunks; ++c) {
-    const Eigen::Index end = std::min(n, (c + 1) * kChunk);
+  return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
-    for (Eigen::Index i = c * kChunk; i < end; ++i) {
+    for (Eigen::Index i = begin; i < end; ++i) {
       x[i] += alpha * p[i];
       r[i] -= alpha * q[i];
       d += r[i] * r[i];
     }
-    partial[c] = d;
-  }
-  double d = 0.0;
-  for (double v : partial) d += v;
-  return d;
+    return d;
+  });
 }
 
 }  // namespace
