@@ -28,6 +28,18 @@ using namespace mpsv;
 
 namespace {
 
+// The non-empty items of "a;b;c" (an environment variable's value; none when it is unset).
+std::vector<std::string> semicolonItems(const char* value) {
+  std::vector<std::string> items;
+  const std::string all = value ? value : "";
+  for (std::size_t from = 0; from < all.size();) {
+    const std::size_t to = std::min(all.find(';', from), all.size());
+    if (to > from) items.push_back(all.substr(from, to - from));
+    from = to + 1;
+  }
+  return items;
+}
+
 // The dam break with l0 = L / n, advanced 20 steps from rest so that the state is not the perfect lattice.
 mps::Simulation& damBreak(int n) {
   static std::map<int, std::unique_ptr<mps::Simulation>> cache;
@@ -35,14 +47,7 @@ mps::Simulation& damBreak(int n) {
   if (!sim) {
     const auto file = std::filesystem::path(MPSV_SOURCE_DIR) / "scenes" / "dam_break.toml";
     std::vector<Override> overrides{parseOverride("mps.l0=" + std::to_string(0.146 / n))};
-    if (const char* set = std::getenv("MPSV_BENCH_SET")) {
-      std::string all = set;
-      for (std::size_t from = 0; from < all.size();) {
-        const std::size_t to = std::min(all.find(';', from), all.size());
-        if (to > from) overrides.push_back(parseOverride(all.substr(from, to - from)));
-        from = to + 1;
-      }
-    }
+    for (const auto& item : semicolonItems(std::getenv("MPSV_BENCH_SET"))) overrides.push_back(parseOverride(item));
     const Scene scene = loadScene(file, overrides);
     sim = std::make_unique<mps::Simulation>(scene);
     for (int k = 0; k < 20; ++k) sim->step(1.0);
@@ -53,23 +58,16 @@ mps::Simulation& damBreak(int n) {
 // AmgOptions from MPSV_AMG_OPTIONS (see the file comment); the defaults where unset.
 mps::AmgOptions amgOptions() {
   mps::AmgOptions o;
-  const char* env = std::getenv("MPSV_AMG_OPTIONS");
-  if (!env) return o;
-  const std::string all = env;
-  for (std::size_t from = 0; from < all.size();) {
-    const std::size_t to = std::min(all.find(';', from), all.size());
-    const std::string item = all.substr(from, to - from);
+  for (const auto& item : semicolonItems(std::getenv("MPSV_AMG_OPTIONS"))) {
     const std::size_t eq = item.find('=');
-    if (eq != std::string::npos) {
-      const std::string key = item.substr(0, eq);
-      const double v = std::stod(item.substr(eq + 1));
-      if (key == "strength") o.strength = v;
-      else if (key == "sweeps") o.smoothing_sweeps = static_cast<int>(v);
-      else if (key == "weight") o.smoother_weight = v;
-      else if (key == "coarsest") o.coarsest_unknowns = static_cast<int>(v);
-      else throw std::invalid_argument("MPSV_AMG_OPTIONS: unknown key " + key);
-    }
-    from = to + 1;
+    if (eq == std::string::npos) continue;
+    const std::string key = item.substr(0, eq);
+    const double v = std::stod(item.substr(eq + 1));
+    if (key == "strength") o.strength = v;
+    else if (key == "sweeps") o.smoothing_sweeps = static_cast<int>(v);
+    else if (key == "weight") o.smoother_weight = v;
+    else if (key == "coarsest") o.coarsest_unknowns = static_cast<int>(v);
+    else throw std::invalid_argument("MPSV_AMG_OPTIONS: unknown key " + key);
   }
   return o;
 }

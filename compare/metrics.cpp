@@ -109,18 +109,19 @@ Comparison compareRuns(const Scene& scene, const RunData& mps, const RunData& fo
     c.metrics.push_back({"volume_balance", r->code, volumeBalance(fluidVolume(*r)), toleranceOf(scene, "volume_balance"),
                          "max |V(t) - V(0)| / V(0) of the fluid inside the domain"});
     // interFoam's every-step checks (foam_cases/balance.hpp), informative: run.json of `mpsverify foam`.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     if (r->run.contains("alpha_bounds")) {
       const auto& a = r->run["alpha_bounds"];
-      c.metrics.push_back({"alpha_overshoot", r->code, a.value("overshoot", std::numeric_limits<double>::quiet_NaN()), std::nullopt,
+      c.metrics.push_back({"alpha_overshoot", r->code, a.value("overshoot", nan), std::nullopt,
                            fmt::format("how far alpha.water left [0, 1] over {} steps: min {:.3e}, max 1 {:+.3e}",
-                                       a.value("steps", 0L), a.value("min", std::numeric_limits<double>::quiet_NaN()), a.value("max", std::numeric_limits<double>::quiet_NaN()) - 1.0)});
+                                       a.value("steps", 0L), a.value("min", nan), a.value("max", nan) - 1.0)});
     }
     if (r->run.contains("water_balance")) {
       const auto& w = r->run["water_balance"];
-      c.metrics.push_back({"volume_balance_with_outflow", r->code, w.value("max_relative_error", std::numeric_limits<double>::quiet_NaN()), std::nullopt,
+      c.metrics.push_back({"volume_balance_with_outflow", r->code, w.value("max_relative_error", nan), std::nullopt,
                            fmt::format("max |V(t) + Q(t) - V(0)| / V(0) over {} steps, Q the water that left over "
                                        "the open top ({:.3e} of V(0))",
-                                       w.value("steps", 0L), w.value("outflow_fraction", std::numeric_limits<double>::quiet_NaN()))});
+                                       w.value("steps", 0L), w.value("outflow_fraction", nan))});
     }
   }
   const auto& tm = mps.series.at("t");

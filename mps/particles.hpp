@@ -2,6 +2,7 @@
 // removing fluid particles never moves a wall particle.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,11 @@ enum class Kind : std::uint8_t {
   Wall,   // fixed, carries pressure (solved in the PPE)
   Dummy,  // fixed, only completes the number density near walls
 };
+
+// The sand volume fraction of a mixture particle (sand carried as a grain fraction) from its density.
+inline double sandFraction(double rho, double rho_water, double rho_sand) {
+  return std::clamp((rho - rho_water) / (rho_sand - rho_water), 0.0, 1.0);
+}
 
 struct Particles {
   std::vector<double> x, y;    // position [m]

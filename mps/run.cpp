@@ -4,7 +4,6 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -25,12 +24,11 @@ compare::ParticleSample sampleOf(const Simulation& sim) {
   s.spacing = scene.mps.l0;
   // A mixture particle (sand_carrier = "fraction") holds the sand its density says; a sand particle is all sand.
   const bool fractions = scene.column && scene.column->sand_as_fraction;
-  const double span = scene.sand.density - scene.water.density;
   for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
     s.position.push_back({p.x[i], p.y[i]});
     double share = p.material[i] == compare::kSand ? 1.0 : 0.0;
-    if (fractions && share == 0.0 && span > 0.0)
-      share = std::clamp((p.rho[i] - scene.water.density) / span, 0.0, 1.0);
+    if (fractions && share == 0.0 && scene.sand.density > scene.water.density)
+      share = sandFraction(p.rho[i], scene.water.density, scene.sand.density);
     s.sand_share.push_back(share);
   }
   return s;

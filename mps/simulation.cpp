@@ -187,7 +187,10 @@ double Simulation::pairApproachDt() const {
   if (c <= 0.0 || x_built_.size() != p.size()) return std::numeric_limits<double>::infinity();
   const double re = kernel_.re_n;
   double dt = std::numeric_limits<double>::infinity();
-  for (std::size_t i = p.firstFluid(); i < p.size(); ++i)
+  const auto first = static_cast<long>(p.firstFluid()), n = static_cast<long>(p.size());
+  // A minimum: the same whatever the thread count.
+#pragma omp parallel for schedule(static) reduction(min : dt)
+  for (long i = first; i < n; ++i)
     for (const Neighbour* nb = neighbours_.begin(i); nb != neighbours_.end(i); ++nb) {
       if (nb->r >= re || nb->r <= 0.0) continue;
       const int j = nb->j;

@@ -54,7 +54,7 @@ class SandDrift final : public Effect {
     const double re = ctx.kernel.re_n, factor = ctx.dt * 4.0 / ctx.kernel.n0, span = rho_s_ - rho_w_;
     const std::size_t first = p.firstFluid(), n = p.size();
     c_.assign(n, 0.0);
-    for (std::size_t i = first; i < n; ++i) c_[i] = std::clamp((p.rho[i] - rho_w_) / span, 0.0, 1.0);
+    for (std::size_t i = first; i < n; ++i) c_[i] = sandFraction(p.rho[i], rho_w_, rho_s_);
     dc_.assign(n, 0.0);
     out_.assign(n, 0.0);
     // Pass 1: each particle's outflow, scaled down where it would exceed its sand (never in practice: the

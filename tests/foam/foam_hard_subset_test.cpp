@@ -21,7 +21,7 @@ TEST(FoamHardSubset, DamBreakCoarseAtTheCourantExtremes) {
 TEST(FoamHardSubset, DamBreakCoarseImpactAndSloshing) {
   foamhard::runAndExpect({"subset_foam_dam_break_10_slosh_1s",
                           "dam_break.toml",
-                          {"foam.cell=0.0146", "time.end=1.0", "time.snapshot=0.1", foamhard::kTallTank}});
+                          {"foam.cell=0.0146", "time.end=1.0", "time.snapshot=0.1", hard::kTallDamBreakTank}});
 }
 
 TEST(FoamHardSubset, StillWaterCoarse) {

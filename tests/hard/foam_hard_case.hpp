@@ -29,9 +29,6 @@ inline constexpr double kVolumeTolerance = 0.005;  // issue 7: water volume with
 inline constexpr double kNoFlux = 1e-12;                                  // of V0
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // (NAN is a float)
 
-// The tall dam-break tank of the sloshing case, shared with the MPS case (tests/hard/hard_case.hpp).
-inline constexpr const char* kTallTank = hard::kTallDamBreakTank;
-
 struct FoamHardCase {
   std::string name;
   std::string scene;  // file in scenes/

@@ -58,11 +58,11 @@ TEST(FoamHard, DamBreakLargestCourant) {
 }
 
 // The front hits the right wall at t = 0.26 s; then 10 s of sloshing, at 10 cells per L (12 000 steps; 20 per L
-// would take about 40 minutes on the 2 shared cores), in the tall tank (foamhard::kTallTank).
+// would take about 40 minutes on the 2 shared cores), in the tall tank (hard::kTallDamBreakTank).
 TEST(FoamHard, DamBreakImpactAndTenSecondsOfSloshing) {
   foamhard::runAndExpect({"foam_dam_break_10_slosh_10s",
                           "dam_break.toml",
-                          {"foam.cell=0.0146", "time.end=10.3", "time.snapshot=0.1", foamhard::kTallTank}});
+                          {"foam.cell=0.0146", "time.end=10.3", "time.snapshot=0.1", hard::kTallDamBreakTank}});
 }
 
 // Still water 0.1 m deep for 10 s: the bed pressure within 2 % of hydrostatic (time-averaged over the last
