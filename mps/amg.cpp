@@ -10,10 +10,10 @@ namespace mpsv::mps {
 namespace {
 
 // y = M x, one row per iteration: parallel and, row by row, in a fixed order.
-void multiply(const CsrMatrix& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = m.outer.data();
-  const int* inner = m.inner.data();
-  const double* value = m.value.data();
+void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int* outer = m.outer;
+  const int* inner = m.inner;
+  const double* value = m.value;
   const long rows = m.rows;
   y.resize(rows);
 #pragma omp parallel for schedule(static)
@@ -25,10 +25,10 @@ void multiply(const CsrMatrix& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) 
 }
 
 // residual = b - A x
-void residualOf(const CsrMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual) {
-  const int* outer = a.outer.data();
-  const int* inner = a.inner.data();
-  const double* value = a.value.data();
+void residualOf(const CsrView& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual) {
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
   const long rows = a.rows;
   residual.resize(rows);
 #pragma omp parallel for schedule(static)
@@ -42,13 +42,13 @@ void residualOf(const CsrMatrix& a, const Eigen::VectorXd& b, const Eigen::Vecto
 // The transpose, in parallel: each thread takes a contiguous block of rows, counts its entries per column, and
 // writes them after those of the blocks before it, so every transposed row comes out sorted and the result is the
 // same whatever the thread count.
-CsrMatrix transposeOf(const CsrMatrix& m) {
+CsrMatrix transposeOf(const CsrView& m) {
   CsrMatrix t;
   t.rows = m.cols;
   t.cols = m.rows;
   t.outer.assign(t.rows + 1, 0);
-  t.inner.resize(m.inner.size());
-  t.value.resize(m.value.size());
+  t.inner.resize(m.nonZeros());
+  t.value.resize(m.nonZeros());
   std::vector<std::vector<int>> next;  // per thread: where its next entry of each column goes
 #pragma omp parallel
   {
@@ -85,7 +85,7 @@ CsrMatrix transposeOf(const CsrMatrix& m) {
 // C = A B (Gustavson: one accumulator row per thread), rows in parallel; each row is summed in the same order
 // whatever the thread count. Columns come in the order of first appearance, not sorted: nothing in the cycle needs
 // them sorted (the coarsest level is sorted by its conversion to column storage).
-CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
+CsrMatrix productOf(const CsrView& a, const CsrView& b) {
   CsrMatrix c;
   c.rows = a.rows;
   c.cols = b.cols;
@@ -139,7 +139,7 @@ CsrMatrix productOf(const CsrMatrix& a, const CsrMatrix& b) {
   return c;
 }
 
-Eigen::VectorXd diagonalOf(const CsrMatrix& a) {
+Eigen::VectorXd diagonalOf(const CsrView& a) {
   Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows);
   const long rows = a.rows;
 #pragma omp parallel for schedule(static)
@@ -151,7 +151,7 @@ Eigen::VectorXd diagonalOf(const CsrMatrix& a) {
 
 // max_i sum_j |a_ij| / a_ii: the Gershgorin bound of the spectral radius of D^-1 A (an upper bound, so a Jacobi
 // weight taken from it never makes the smoother diverge).
-double gershgorinBound(const CsrMatrix& a, const Eigen::VectorXd& diag) {
+double gershgorinBound(const CsrView& a, const Eigen::VectorXd& diag) {
   double bound = 0.0;
   const long rows = a.rows;
 #pragma omp parallel for schedule(static) reduction(max : bound)
@@ -168,11 +168,11 @@ double gershgorinBound(const CsrMatrix& a, const Eigen::VectorXd& diag) {
 // strongest pass-1 neighbour; pass 3 groups the rest with their free strong neighbours. Unknowns without a
 // strong coupling (rows dominated by their diagonal, next to the free surface) stay out (-1): the smoother
 // alone damps their error. Returns the number of aggregates.
-int aggregate(const CsrMatrix& a, const std::vector<char>& strong, std::vector<int>& aggregate_of) {
+int aggregate(const CsrView& a, const std::vector<char>& strong, std::vector<int>& aggregate_of) {
   const long n = a.rows;
-  const int* outer = a.outer.data();
-  const int* inner = a.inner.data();
-  const double* value = a.value.data();
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
   aggregate_of.assign(n, -1);
   std::vector<char> has_strong(n, 0);
 #pragma omp parallel for schedule(static)
@@ -212,12 +212,12 @@ int aggregate(const CsrMatrix& a, const std::vector<char>& strong, std::vector<i
 
 // P = (I - omega D_F^-1 A_F) P0 with P0 the aggregation map and A_F the filtered matrix: strong couplings kept,
 // weak ones added to the diagonal, so that A_F has A's row sums and P keeps the constant where P0 has it.
-CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& strong,
+CsrMatrix smoothedProlongation(const CsrView& a, const std::vector<char>& strong,
                                const std::vector<int>& aggregate_of, int aggregates, double weight) {
   const long n = a.rows;
-  const int* outer = a.outer.data();
-  const int* inner = a.inner.data();
-  const double* value = a.value.data();
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
   Eigen::VectorXd filtered_diag(n);
   double bound = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : bound)
@@ -292,16 +292,14 @@ CsrMatrix smoothedProlongation(const CsrMatrix& a, const std::vector<char>& stro
 
 }  // namespace
 
-void SmoothedAggregationAmg::setup(const Eigen::SparseMatrix<double>& a_in) {
+void SmoothedAggregationAmg::setup(const CsrView& a_in) {
   levels_.clear();
   level_unknowns_.clear();
   level_nonzeros_.clear();
   ok_ = true;
-  CsrMatrix a;  // symmetric, so its compressed columns are its rows
-  a.rows = a.cols = a_in.rows();
-  a.outer.assign(a_in.outerIndexPtr(), a_in.outerIndexPtr() + a_in.outerSize() + 1);
-  a.inner.assign(a_in.innerIndexPtr(), a_in.innerIndexPtr() + a_in.nonZeros());
-  a.value.assign(a_in.valuePtr(), a_in.valuePtr() + a_in.nonZeros());
+  fine_ = a_in;
+  CsrView a = a_in;  // this level's matrix: the input on the finest level, then `owned`
+  CsrMatrix owned;
   double theta = options_.strength;
   while (a.rows > options_.coarsest_unknowns && static_cast<int>(levels_.size()) + 1 < options_.max_levels) {
     const Eigen::VectorXd diag = diagonalOf(a);
@@ -329,16 +327,16 @@ void SmoothedAggregationAmg::setup(const Eigen::SparseMatrix<double>& a_in) {
     CsrMatrix coarse = productOf(level.restriction, productOf(a, level.prolongation));
     level_unknowns_.push_back(a.rows);
     level_nonzeros_.push_back(a.nonZeros());
-    level.a = std::move(a);
+    level.a = std::move(owned);  // the storage moves with its buffer: `a` is not used again
     levels_.push_back(std::move(level));
-    a = std::move(coarse);
+    owned = std::move(coarse);
+    a = owned.view();
     theta *= 0.5;
   }
   level_unknowns_.push_back(a.rows);
   level_nonzeros_.push_back(a.nonZeros());
   // The coarsest level, solved exactly: its lower triangle is all a sparse LDL^T reads.
-  coarsest_ = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>(
-      a.rows, a.cols, a.nonZeros(), a.outer.data(), a.inner.data(), a.value.data());
+  coarsest_ = toEigen(a);
   if (coarsest_.rows() > 0) {
     coarse_solver_.compute(coarsest_);
     ok_ = coarse_solver_.info() == Eigen::Success;
@@ -356,9 +354,10 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   const Level& level = levels_[l];
   const auto n = static_cast<long>(b.size());
   const double* w = level.omega_over_diag.data();
-  const int* outer = level.a.outer.data();
-  const int* inner = level.a.inner.data();
-  const double* value = level.a.value.data();
+  const CsrView a = matrixAt(l);
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
   x.resize(n);
   level.residual.resize(n);
   level.swept.resize(n);
@@ -384,7 +383,7 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   };
   for (int s = 1; s < options_.smoothing_sweeps; ++s) {
     sweep();
-    residualOf(level.a, b, x, level.residual);
+    residualOf(a, b, x, level.residual);
   }
   multiply(level.restriction, level.residual, level.coarse_rhs);
   cycle(l + 1, level.coarse_rhs, level.coarse_x);

@@ -22,14 +22,6 @@
 
 namespace mpsv::mps {
 
-// Compressed sparse rows (columns in any fixed order): the matrices of the multigrid hierarchy.
-struct CsrMatrix {
-  long rows = 0, cols = 0;
-  std::vector<int> outer{0}, inner;
-  std::vector<double> value;
-  long nonZeros() const { return static_cast<long>(inner.size()); }
-};
-
 struct AmgOptions {
   double strength = 0.05;        // theta on the finest level, halved on each coarser one
   int coarsest_unknowns = 100;   // solve exactly at or below this size
@@ -42,7 +34,7 @@ class SmoothedAggregationAmg : public Preconditioner {
  public:
   explicit SmoothedAggregationAmg(AmgOptions options = {}) : options_(options) {}
 
-  void setup(const Eigen::SparseMatrix<double>& a) override;
+  void setup(const CsrView& a) override;
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
   bool ok() const override { return ok_; }
   std::string describe() const override;
@@ -53,7 +45,7 @@ class SmoothedAggregationAmg : public Preconditioner {
 
  private:
   struct Level {
-    CsrMatrix a;                        // this level's matrix
+    CsrMatrix a;                        // this level's matrix (empty on the finest: that is the input, fine_)
     CsrMatrix prolongation;             // coarse -> this level
     CsrMatrix restriction;              // its transpose
     Eigen::VectorXd omega_over_diag;  // the Jacobi step omega / a_ii
@@ -61,8 +53,10 @@ class SmoothedAggregationAmg : public Preconditioner {
     mutable Eigen::VectorXd residual, coarse_rhs, coarse_x, swept;
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  CsrView matrixAt(std::size_t level) const { return level == 0 ? fine_ : levels_[level].a.view(); }
 
   AmgOptions options_;
+  CsrView fine_;               // the matrix of the last setup, not copied
   std::vector<Level> levels_;  // all but the coarsest
   Eigen::SparseMatrix<double> coarsest_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_solver_;

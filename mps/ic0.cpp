@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mpsv::mps {
 
 void ZeroFillIncompleteCholesky::factorise(Eigen::Index n, const int* outer, const int* inner, const double* values) {
-  // The matrix is symmetric, so its compressed column j is also row j: the entries with index < j (and in
-  // j's block) are row j of the lower triangle, already sorted.
+  // The matrix is symmetric: the entries of row j with index < j (and in j's block) are row j of the lower
+  // triangle.
   n_ = n;
   const int blocks = static_cast<int>(std::min<Eigen::Index>(blocks_, std::max<Eigen::Index>(n_, 1)));
   blocks_ = blocks;
@@ -42,6 +44,12 @@ void ZeroFillIncompleteCholesky::factorise(Eigen::Index n, const int* outer, con
           a_diag[j] = values[p];
         }
       }
+      // The rows may come with their columns in any order; the factorisation merges sorted rows.
+      for (int a1 = row_start_[j] + 1; a1 < q; ++a1)
+        for (int b1 = a1; b1 > row_start_[j] && col_[b1 - 1] > col_[b1]; --b1) {
+          std::swap(col_[b1 - 1], col_[b1]);
+          std::swap(value_[b1 - 1], value_[b1]);
+        }
     }
     // Row i: L_ik = (A_ik - sum_{j<k} L_ij L_kj) / L_kk, L_ii = sqrt(A_ii - sum_k L_ik^2), the sums over the
     // common pattern of rows i and k (two sorted lists).

@@ -19,17 +19,15 @@ class ZeroFillIncompleteCholesky : public Preconditioner {
  public:
   explicit ZeroFillIncompleteCholesky(int blocks = 1) : blocks_(blocks < 1 ? 1 : blocks) {}
 
-  void setup(const Eigen::SparseMatrix<double>& a) override {
-    factorise(a.rows(), a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr());
-  }
+  void setup(const CsrView& a) override { factorise(a.rows, a.outer, a.inner, a.value); }
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
     z = r;
     apply(z);
   }
   std::string describe() const override;
 
-  // `outer`/`inner`/`values`: a symmetric matrix in compressed form with both triangles stored and sorted
-  // indices (the CSR and CSC forms coincide); its lower triangle is factorised.
+  // `outer`/`inner`/`values`: a symmetric matrix in compressed rows with both triangles stored, columns in any
+  // order; its lower triangle is factorised.
   void factorise(Eigen::Index n, const int* outer, const int* inner, const double* values);
   // z = (L L^T)^-1 z
   void apply(Eigen::VectorXd& z) const;

@@ -63,7 +63,7 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
   const auto ni = static_cast<long>(n);
 
   // Pass 1: count; pass 2: fill. Both parallel, no atomics.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (p.kind[i] == Kind::Dummy) continue;
@@ -77,7 +77,7 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.pairs.resize(static_cast<std::size_t>(out.start[n]));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (p.kind[i] == Kind::Dummy) continue;
@@ -94,7 +94,7 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
 
 void refreshGeometry(const Particles& p, NeighbourList& list) {
   const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < n; ++il) {
     for (int k = list.start[il]; k < list.start[il + 1]; ++k) {
       Neighbour& nb = list.pairs[k];

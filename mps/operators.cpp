@@ -9,7 +9,7 @@ namespace mpsv::mps {
 void numberDensity(const Particles& p, const NeighbourList& nl, double re, std::vector<double>& n) {
   const auto count = static_cast<long>(p.size());
   n.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long i = 0; i < count; ++i) {
     double sum = 0.0;
     for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) sum += weight(nb->r, re);

@@ -32,12 +32,12 @@ double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<doubl
   });
 }
 
-// y = A x, row by row (the symmetric column storage read as rows).
-void multiply(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
-  const auto n = static_cast<long>(a.rows());
+// y = A x, row by row.
+void multiply(const CsrView& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
+  const long n = a.rows;
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < n; ++r) {
     double s = 0.0;
@@ -47,11 +47,10 @@ void multiply(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x, Ei
 }
 
 // q = A p and the dot product p.q in one parallel region.
-double multiplyDot(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& p, Eigen::VectorXd& q,
-                   std::vector<double>& partial) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
+double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& q, std::vector<double>& partial) {
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
   return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
     for (Eigen::Index r = begin; r < end; ++r) {
@@ -80,7 +79,7 @@ double updateAndNorm(double alpha, const Eigen::VectorXd& p, const Eigen::Vector
 
 }  // namespace
 
-CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const Preconditioner& m,
+CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner& m,
                                          const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                          int max_iterations) {
   CgResult result;

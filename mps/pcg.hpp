@@ -4,7 +4,7 @@
 // Eigen::ConjugateGradient.
 #pragma once
 
-#include <Eigen/Sparse>
+#include <Eigen/Core>
 
 #include "mps/preconditioner.hpp"
 
@@ -16,8 +16,8 @@ struct CgResult {
   bool converged = false;
 };
 
-// `a` symmetric, compressed, both triangles stored. `x` holds the initial guess and receives the solution.
-CgResult preconditionedConjugateGradient(const Eigen::SparseMatrix<double>& a, const Preconditioner& m,
+// `a` symmetric, both triangles stored. `x` holds the initial guess and receives the solution.
+CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner& m,
                                          const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                          int max_iterations);
 

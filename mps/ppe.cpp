@@ -36,11 +36,11 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   for (long r = 0; r < m; ++r) bound[r + 1] = bound[r] + 1 + static_cast<int>(nl.count(particle_of_[r]));
   bounded_inner_.resize(bound[m]);
   bounded_values_.resize(bound[m]);
-  std::vector<int>& outer = outer_;
+  std::vector<int>& outer = matrix_.outer;
   outer.assign(m + 1, 0);
   rhs_.resize(m);
   solution_.resize(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long r = 0; r < m; ++r) {
     const int i = particle_of_[r];
     int* inner = bounded_inner_.data();
@@ -61,25 +61,21 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
     }
     inner[pos] = static_cast<int>(r);
     values[pos] = diag;
-    // Compressed storage wants sorted columns; rows are short, so insertion sort.
-    for (int a1 = row_begin + 1; a1 <= pos; ++a1)
-      for (int b1 = a1; b1 > row_begin && inner[b1 - 1] > inner[b1]; --b1) {
-        std::swap(inner[b1 - 1], inner[b1]);
-        std::swap(values[b1 - 1], values[b1]);
-      }
+    // Left in neighbour-list order (mps/csr.hpp).
     outer[r + 1] = pos + 1 - row_begin;
     rhs_[r] = source[i];
     solution_[r] = p.p[i];
   }
   for (long r = 0; r < m; ++r) outer[r + 1] += outer[r];
-  inner_.resize(outer[m]);
-  values_.resize(outer[m]);
+  // Packed into the matrix's own storage, whose capacity is reused from step to step.
+  matrix_.rows = matrix_.cols = m;
+  matrix_.inner.resize(outer[m]);
+  matrix_.value.resize(outer[m]);
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < m; ++r) {
-    std::copy_n(bounded_inner_.begin() + bound[r], outer[r + 1] - outer[r], inner_.begin() + outer[r]);
-    std::copy_n(bounded_values_.begin() + bound[r], outer[r + 1] - outer[r], values_.begin() + outer[r]);
+    std::copy_n(bounded_inner_.begin() + bound[r], outer[r + 1] - outer[r], matrix_.inner.begin() + outer[r]);
+    std::copy_n(bounded_values_.begin() + bound[r], outer[r + 1] - outer[r], matrix_.value.begin() + outer[r]);
   }
-  matrix_ = Eigen::Map<const Eigen::SparseMatrix<double>>(m, m, outer[m], outer.data(), inner_.data(), values_.data());
 }
 
 PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const KernelSet& k, double dt,

@@ -14,6 +14,7 @@
 #include <Eigen/Sparse>
 #include <vector>
 
+#include "mps/csr.hpp"
 #include "mps/ic0.hpp"
 #include "mps/kernel.hpp"
 #include "mps/laplacian_model.hpp"
@@ -55,8 +56,9 @@ class PressurePoisson {
   PpeResult solve(Particles& particles, const NeighbourList& nl, const KernelSet& kernel, double dt,
                   const std::vector<double>& source, const PpeSettings& settings);
 
-  // The last system, for tests.
-  const Eigen::SparseMatrix<double>& matrix() const { return matrix_; }
+  // The last system: as the solver holds it (columns unsorted), and as a sorted Eigen copy (for tests).
+  CsrView system() const { return matrix_.view(); }
+  Eigen::SparseMatrix<double> matrix() const { return toEigen(matrix_); }
   const Eigen::VectorXd& rhs() const { return rhs_; }
   const std::vector<int>& unknownOf() const { return unknown_of_; }
 
@@ -66,9 +68,9 @@ class PressurePoisson {
 
   std::vector<int> unknown_of_;  // particle -> unknown, -1 if none
   std::vector<int> particle_of_;
-  Eigen::SparseMatrix<double> matrix_;
-  std::vector<int> row_bound_, bounded_inner_, outer_, inner_;  // assembly buffers, reused between steps
-  std::vector<double> bounded_values_, values_;
+  CsrMatrix matrix_;
+  std::vector<int> row_bound_, bounded_inner_;  // assembly buffers, reused between steps
+  std::vector<double> bounded_values_;
   Eigen::VectorXd rhs_, solution_;
   ZeroFillIncompleteCholesky default_preconditioner_{2};
 };

@@ -5,9 +5,10 @@
 // definite and deterministic: the same for any number of threads.
 #pragma once
 
-#include <Eigen/Sparse>
+#include <Eigen/Core>
 #include <string>
 
+#include "mps/csr.hpp"
 #include "mps/scheme_registry.hpp"
 
 namespace mpsv::mps {
@@ -15,8 +16,9 @@ namespace mpsv::mps {
 class Preconditioner {
  public:
   virtual ~Preconditioner() = default;
-  // `a`: symmetric, compressed, both triangles stored, sorted indices (its CSR and CSC forms coincide).
-  virtual void setup(const Eigen::SparseMatrix<double>& a) = 0;
+  // `a`: symmetric, both triangles stored, columns in any order within a row. Its storage must stay valid until
+  // the next setup: a preconditioner may read it in apply (the multigrid's finest level is `a` itself).
+  virtual void setup(const CsrView& a) = 0;
   // z = M^-1 r. Not thread-safe: it may use the preconditioner's own work space.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
   // False when the last setup broke down (the solve then reports non-convergence).

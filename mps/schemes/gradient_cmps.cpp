@@ -21,7 +21,7 @@ class CorrectedMpsGradient final : public PressureGradient {
     const double re = ctx.kernel.re_n, c = kDim / ctx.kernel.n0;
     const auto n = static_cast<long>(p.size());
     minimum_.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       if (!p.carriesPressure(i)) continue;
       double m = p.p[i];

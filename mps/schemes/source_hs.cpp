@@ -40,7 +40,7 @@ class HigherOrderSource : public PressureSource {
     const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0, dt = ctx.dt;
     b.resize(p.size());
     const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       double dndt = 0.0;
       for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {

@@ -22,7 +22,7 @@ class MixedSource final : public PressureSource {
     const double dt = ctx.dt, f = relax_ * rho0_ / (k.n0 * dt * dt);
     b.resize(p.size());
     const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       double div = 0.0;
       for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {

@@ -75,11 +75,11 @@ Eigen::SparseMatrix<double> poisson2d(int n) {
 
 int poissonIterations(Preconditioner& m, int n) {
   const auto a = poisson2d(n);
-  m.setup(a);
+  m.setup(symmetricRows(a));
   EXPECT_TRUE(m.ok());
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
-  const CgResult r = preconditionedConjugateGradient(a, m, b, x, 1e-8, 2000);
+  const CgResult r = preconditionedConjugateGradient(symmetricRows(a), m, b, x, 1e-8, 2000);
   EXPECT_TRUE(r.converged) << n;
   EXPECT_LT((b - a * x).norm(), 1.0001e-8 * b.norm());
   return r.iterations;
@@ -119,7 +119,7 @@ TEST(SmoothedAggregationAmg, TheCycleIsSymmetricPositiveDefinite) {
   PressurePoisson ppe;
   system.solve(*std::make_unique<ZeroFillIncompleteCholesky>(1), ppe);  // assembles the matrix
   SmoothedAggregationAmg amg;
-  amg.setup(ppe.matrix());
+  amg.setup(ppe.system());
   ASSERT_TRUE(amg.ok());
   ASSERT_GE(amg.levels(), 2);
   std::mt19937 rng(3);

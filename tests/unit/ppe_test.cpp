@@ -55,8 +55,9 @@ TEST(PressurePoisson, SolveReachesTheRequestedResidualAndMatchesADirectSolve) {
   EXPECT_LT((exact - p).norm() / exact.norm(), 1e-8);
   // Compressed fluid: positive pressure inside, zero on the surface.
   EXPECT_GT(b.p.p[mpsv::test::centreIndex(8)], 0.0);
-  for (std::size_t i = 0; i < b.p.size(); ++i)
+  for (std::size_t i = 0; i < b.p.size(); ++i) {
     if (b.p.surface[i]) EXPECT_EQ(b.p.p[i], 0.0);
+  }
 }
 
 TEST(PressurePoisson, UniformDensityGivesTheStandardMatrix) {
