@@ -200,11 +200,25 @@ double Simulation::pairApproachDt() const {
   return dt;
 }
 
+double stepTowards(double remaining, double allowed) {
+  // The interval to the next output time is split into equal steps no longer than the allowed one (as OpenFOAM's
+  // adjustable time step does towards a write time), instead of allowed steps and a remainder. Why (measured,
+  // runup_sand H = 0.20 m gamma = 0.4 at 5 mm): a remainder step of 6e-6 s after steps of 3e-4 s landed on
+  // t = 1.18 s; the PND source b = relax rho (n* - n0)/(n0 dt^2) asks for the same displacement, relax times the
+  // density error, in any step, so its velocity dx/dt grows as 1/dt: a sand particle at n*/n0 = 1.018 carried
+  // 2.5 MPa and threw its water neighbour to 4 m/s, 17 particles gained 4 to 10 m/s in that one step, and the run
+  // of the issue, in the same kind of step to t = 1.2 s, went past the speed bound. Equal steps are never shorter
+  // than half the allowed step unless the allowed step itself is.
+  if (!(remaining > allowed)) return remaining;
+  const double steps = std::ceil(remaining / allowed * (1.0 - 1e-12));
+  return remaining / steps;
+}
+
 StepStats Simulation::step(double dt_limit) {
   StepStats stats;
   // The pair limit of the time step reads the pairs at x^n.
   if (neighbours_at_start_ || scene_.mps.pair_courant > 0.0) ensureNeighbours();
-  const double dt = std::min(dt_limit, allowedDt());
+  const double dt = stepTowards(dt_limit, allowedDt());
   stats.dt = dt;
   Particles& p = particles_;
   const std::size_t n = p.size(), first = p.firstFluid();
@@ -317,7 +331,7 @@ std::string Simulation::explain() const {
     out += fmt::format(", {} * r_ij / approach speed of every pair within re", scene_.mps.pair_courant);
   for (const auto& e : pipeline_)
     if (std::isfinite(e->maxTimeStep())) out += fmt::format(", {} limit {:.3g} s", e->name(), e->maxTimeStep());
-  out += ")\n";
+  out += "); the interval to the next output time in equal steps of at most that (no short remainder step)\n";
   out += fmt::format("neighbour search: cell list with a {:.3g} l0 skin (rebuilt when a particle has moved half of "
                      "it), used ",
                      skin_ / scene_.mps.l0);

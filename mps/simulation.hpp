@@ -48,11 +48,17 @@ struct SimulationState {
   NeighbourList neighbours;              // the pairs of that build, in its order (sums follow it)
 };
 
+// The step towards an output time `remaining` ahead when the numerics allow `allowed`: remaining itself when it
+// fits, else remaining split into ceil(remaining / allowed) equal steps.
+double stepTowards(double remaining, double allowed);
+
 class Simulation {
  public:
   explicit Simulation(const Scene& scene);
 
-  // Advances one step of at most dt_limit (to land on output times). Throws DivergenceError.
+  // Advances one step towards dt_limit ahead (an output time): of dt_limit / ceil(dt_limit / allowedDt()), so
+  // that the interval is covered by equal steps, none longer than allowed and no short remainder step
+  // (stepTowards). Throws DivergenceError.
   StepStats step(double dt_limit);
   // The time step the scene's numerics allow now.
   double allowedDt() const;

@@ -1,6 +1,8 @@
 // Collision model: particles closer than collision_distance * l0 that approach each other exchange an impulse
 // with coefficient of restitution e (masses from the particle densities; walls are infinitely heavy).
-// Keeps particles from clustering where the pressure gradient alone does not separate them.
+// Keeps particles from clustering where the pressure gradient alone does not separate them. The impulses are
+// applied in Jacobi sweeps (each moves the particles by dt dv) until no pair within the distance approaches, at most
+// kMaxPasses of them, so a particle bounced onto a third one collides with it in the same step.
 // Wall contact is the same collision with the particle's mirror image behind the wall line: a fluid particle
 // whose centre comes closer than half the collision distance to a wall line while moving towards it bounces
 // with the same restitution, and a centre that has crossed the line (a splash faster than the wall particles'
@@ -21,35 +23,21 @@ class Collision final : public Effect {
     Particles& p = ctx.particles;
     const auto n = static_cast<long>(p.size());
     const auto first = static_cast<long>(p.firstFluid());
-    dvx_.assign(p.size(), 0.0);
-    dvy_.assign(p.size(), 0.0);
     int collisions = 0;
-    // Jacobi: every change is computed from the velocities before the pass, so the result does not depend
-    // on the thread schedule, and a fluid-fluid pair conserves momentum.
-#pragma omp parallel for schedule(static) reduction(+ : collisions)
-    for (long i = first; i < n; ++i) {
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
-        if (nb->r >= distance_ || nb->r <= 0.0) continue;
-        const int j = nb->j;
-        const double ex = nb->dx / nb->r, ey = nb->dy / nb->r;
-        const double approach = (p.vx[i] - p.vx[j]) * ex + (p.vy[i] - p.vy[j]) * ey;
-        if (approach <= 0.0) continue;
-        // Mass share of the impulse: equal masses in a single-density scene, the densities with multi_density.
-        const std::vector<double>* rho = ctx.particle_density;
-        const double share = p.kind[j] != Kind::Fluid ? 1.0 : rho ? (*rho)[j] / ((*rho)[i] + (*rho)[j]) : 0.5;
-        const double dv = (1.0 + restitution_) * share * approach;
-        dvx_[i] -= dv * ex;
-        dvy_[i] -= dv * ey;
-        ++collisions;
-      }
+    // Passes until no pair within the distance approaches: a pass moves its particles by dt dv, and that can
+    // bring a particle within the distance of a third one it did not touch in that pass. Why (measured,
+    // runup_sand H = 0.20 m gamma = 0.4 at 5 mm): a water particle bounced off a sand particle at 3.9 m/s and
+    // was moved 0.28 l0 onto a water neighbour, 0.26 l0 apart and still closing at 3.2 m/s; the pressure of
+    // that pair (n*/n0 = 1.5) threw both apart at 23 m/s, past the speed bound. Each pass is one Jacobi sweep.
+    for (int pass = 0; pass < kMaxPasses; ++pass) {
+      const int found = sweep(ctx);
+      if (found == 0) break;
+      collisions += found;
+      refreshGeometry(p, ctx.neighbours);
     }
     const double contact = 0.5 * distance_;
 #pragma omp parallel for schedule(static) reduction(+ : collisions)
     for (long i = first; i < n; ++i) {
-      p.vx[i] += dvx_[i];
-      p.vy[i] += dvy_[i];
-      p.x[i] += ctx.dt * dvx_[i];
-      p.y[i] += ctx.dt * dvy_[i];
       const auto near = ctx.walls.nearest({p.x[i], p.y[i]});
       if (near.distance >= contact) continue;
       const double vn = p.vx[i] * near.normal.x + p.vy[i] * near.normal.y;
@@ -74,6 +62,44 @@ class Collision final : public Effect {
   nlohmann::json settings() const override { return {{"distance", distance_}, {"restitution", restitution_}}; }
 
  private:
+  // One Jacobi sweep: every change is computed from the velocities before the sweep, so the result does not
+  // depend on the thread schedule, and a fluid-fluid pair conserves momentum. Applies dt dv to the positions and
+  // returns the number of colliding pairs (each counted from both sides).
+  int sweep(StepContext& ctx) {
+    Particles& p = ctx.particles;
+    const auto n = static_cast<long>(p.size());
+    const auto first = static_cast<long>(p.firstFluid());
+    dvx_.assign(p.size(), 0.0);
+    dvy_.assign(p.size(), 0.0);
+    int collisions = 0;
+#pragma omp parallel for schedule(static) reduction(+ : collisions)
+    for (long i = first; i < n; ++i) {
+      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
+        if (nb->r >= distance_ || nb->r <= 0.0) continue;
+        const int j = nb->j;
+        const double ex = nb->dx / nb->r, ey = nb->dy / nb->r;
+        const double approach = (p.vx[i] - p.vx[j]) * ex + (p.vy[i] - p.vy[j]) * ey;
+        if (approach <= 0.0) continue;
+        // Mass share of the impulse: equal masses in a single-density scene, the densities with multi_density.
+        const std::vector<double>* rho = ctx.particle_density;
+        const double share = p.kind[j] != Kind::Fluid ? 1.0 : rho ? (*rho)[j] / ((*rho)[i] + (*rho)[j]) : 0.5;
+        const double dv = (1.0 + restitution_) * share * approach;
+        dvx_[i] -= dv * ex;
+        dvy_[i] -= dv * ey;
+        ++collisions;
+      }
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = first; i < n; ++i) {
+      p.vx[i] += dvx_[i];
+      p.vy[i] += dvy_[i];
+      p.x[i] += ctx.dt * dvx_[i];
+      p.y[i] += ctx.dt * dvy_[i];
+    }
+    return collisions;
+  }
+
+  static constexpr int kMaxPasses = 8;
   double distance_, restitution_;
   std::vector<double> dvx_, dvy_;
 };
