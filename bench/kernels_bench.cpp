@@ -6,7 +6,7 @@
 // speed-up; bench/step_scaling.sh fits the scaling exponent and the speed-up from BM_Step.
 // MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner=amg).
 // BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG, whose options
-// MPSV_AMG_OPTIONS="strength=0.05;sweeps=1;weight=1.333;coarsest=100" overrides (to compare variants).
+// MPSV_AMG_OPTIONS="strength=0.05;sweeps=1;weight=1.333;coarsest=100;cycle=1" overrides (to compare variants).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -67,6 +67,7 @@ mps::AmgOptions amgOptions() {
     else if (key == "sweeps") o.smoothing_sweeps = static_cast<int>(v);
     else if (key == "weight") o.smoother_weight = v;
     else if (key == "coarsest") o.coarsest_unknowns = static_cast<int>(v);
+    else if (key == "cycle") o.cycle_index = static_cast<int>(v);
     else throw std::invalid_argument("MPSV_AMG_OPTIONS: unknown key " + key);
   }
   return o;

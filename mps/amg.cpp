@@ -386,7 +386,7 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
     residualOf(a, b, x, level.residual);
   }
   multiply(level.restriction, level.residual, level.coarse_rhs);
-  cycle(l + 1, level.coarse_rhs, level.coarse_x);
+  coarseCorrection(l + 1, level.coarse_rhs, level.coarse_x);
   {  // x += P e, the coarse correction
     const CsrMatrix& pm = level.prolongation;
     const double* e = level.coarse_x.data();
@@ -400,6 +400,19 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   for (int s = 0; s < options_.smoothing_sweeps; ++s) sweep();
 }
 
+void SmoothedAggregationAmg::coarseCorrection(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  cycle(l, b, x);
+  if (l == levels_.size()) return;
+  // Further cycles on the remaining residual: x += B (b - A x). Each is the same symmetric cycle, so the
+  // correction (I - (I - B A)^k) A^-1 stays symmetric and positive definite.
+  const Level& level = levels_[l];
+  for (int k = 1; k < options_.cycle_index; ++k) {
+    residualOf(matrixAt(l), b, x, level.coarse_residual);
+    cycle(l, level.coarse_residual, level.coarse_step);
+    x += level.coarse_step;
+  }
+}
+
 void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const { cycle(0, r, z); }
 
 double SmoothedAggregationAmg::operatorComplexity() const {
@@ -411,7 +424,8 @@ double SmoothedAggregationAmg::operatorComplexity() const {
 
 std::string SmoothedAggregationAmg::describe() const {
   return fmt::format(
-      "smoothed-aggregation AMG V-cycle (strength {}, {} damped-Jacobi sweep{} each side, exact below {} unknowns)",
+      "smoothed-aggregation AMG {} (strength {}, {} damped-Jacobi sweep{} each side, exact below {} unknowns)",
+      options_.cycle_index == 1 ? "V-cycle" : options_.cycle_index == 2 ? "W-cycle" : fmt::format("{}-cycle", options_.cycle_index),
       options_.strength, options_.smoothing_sweeps, options_.smoothing_sweeps == 1 ? "" : "s",
       options_.coarsest_unknowns);
 }

@@ -1,5 +1,5 @@
 // Smoothed-aggregation algebraic multigrid (Vanek, Mandel & Brezina 1996) as the preconditioner of the PPE's
-// conjugate gradients: one symmetric V-cycle per CG iteration. The incomplete Cholesky needs CG iterations that
+// conjugate gradients: one symmetric W-cycle (AmgOptions::cycle_index) per CG iteration. The incomplete Cholesky needs CG iterations that
 // grow like the square root of the unknowns (22, 65, 203 at 1e3, 1e4, 1e5 particles); a multigrid cycle removes
 // the smooth error on the coarse levels, so the iteration count stays nearly flat and the step time nearly
 // linear in N.
@@ -8,7 +8,7 @@
 // constant on it); the smoothed prolongator P = (I - omega D_F^-1 A_F) P0 with the filtered matrix A_F (weak
 // couplings lumped onto the diagonal) so that P stays sparse; the Galerkin coarse matrix P^T A P. The coarsest
 // level is solved exactly (sparse LDL^T).
-// Cycle: damped Jacobi before and after the coarse correction (the same number of sweeps, so the cycle is
+// Cycle: damped Jacobi before and after the coarse correction (cycle_index cycles of the next level) (the same number of sweeps, so the cycle is
 // symmetric and CG-compatible); omega from the Gershgorin bound of D^-1 A, an upper bound of its spectral radius,
 // so the smoother converges on every level. Everything in the cycle is a row-wise sparse product, parallel with
 // OpenMP and independent of the thread count.
@@ -28,6 +28,11 @@ struct AmgOptions {
   int max_levels = 12;
   int smoothing_sweeps = 1;      // Jacobi sweeps before and after the coarse correction
   double smoother_weight = 4.0 / 3.0;  // omega = weight / (Gershgorin bound of D^-1 A)
+  // Coarse-level cycles per level: 1 = V-cycle, 2 = W-cycle. The aggregates are large (a row has about 30
+  // neighbours, so a level is 10 to 20 times smaller than the one above it), and one cycle leaves much of the
+  // coarse error; with 2, CG at 1e5 particles needs 10 iterations instead of 17 and the solve takes 146 ms instead
+  // of 181 ms (BM_PpeSolve/212/1, 1 thread), the same at 1e3 and 1e4 (9 and 10-11 iterations).
+  int cycle_index = 2;
 };
 
 class SmoothedAggregationAmg : public Preconditioner {
@@ -50,9 +55,11 @@ class SmoothedAggregationAmg : public Preconditioner {
     CsrMatrix restriction;              // its transpose
     Eigen::VectorXd omega_over_diag;  // the Jacobi step omega / a_ii
     // Work space of the cycle.
-    mutable Eigen::VectorXd residual, coarse_rhs, coarse_x, swept;
+    mutable Eigen::VectorXd residual, coarse_rhs, coarse_x, swept, coarse_residual, coarse_step;
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // x ~ A_l^-1 b by cycle_index cycles of level l (x from 0; one cycle on the coarsest level, which is exact).
+  void coarseCorrection(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   CsrView matrixAt(std::size_t level) const { return level == 0 ? fine_ : levels_[level].a.view(); }
 
   AmgOptions options_;

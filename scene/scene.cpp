@@ -498,7 +498,8 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
     auto r = root.table("mps");
     MpsNumerics& m = s.mps;
     m.l0 = r.number("l0", "a particle spacing > 0 in m", 0.0, 1e3, true);
-    m.courant = r.number("courant", "a Courant number in (0, 0.5]", 0.0, 0.5, true, m.courant);
+    m.courant = r.number("courant", fmt::format("a Courant number in (0, {}]", kMaxCourant), 0.0, kMaxCourant, true,
+                         m.courant);
     m.dt_max = r.number("dt_max", "a time-step cap > 0 in s", 0.0, 1.0, true, m.dt_max);
     m.pair_courant = r.number("pair_courant", "a fraction of a pair's gap in [0, 1) (0: no pair limit)", 0.0, 0.999,
                               false, m.pair_courant);

@@ -59,6 +59,13 @@ struct Material {
   double grain_diameter = 0.0;  // m, sand only: the grain size of the sand_drag effect (0: not given)
 };
 
+// The largest Courant number a scene may ask for. Measured on the dam break (session 5, after the fix of the short
+// step before each output time): 0.3 completed at L/10, L/20, L/40 and L/80 with output intervals of 1, 2, 2.5 and
+// 5 ms (which change the step sequence); 0.35, 0.4, 0.45 and 0.5 each stopped on the speed bound in at least one of
+// those runs, at the right-wall impact (t = 0.26 s) or, at L/40 and 0.45-0.5, in the collapse (the bottom rows
+// compress to 1.35 n0, t = 0.10-0.15 s). tests/hard DamBreakLargestCourant runs the dam break at this value.
+constexpr double kMaxCourant = 0.3;
+
 struct MpsNumerics {
   double l0 = 0.0;                   // particle spacing [m]
   double courant = 0.2;              // dt <= courant * l0 / max speed

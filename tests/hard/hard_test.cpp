@@ -34,8 +34,10 @@ TEST(Hard, DamBreakCoarseL10) { runAndExpect({"dam_break_L10", "dam_break.toml",
 
 TEST(Hard, DamBreakCourant005) { runAndExpect({"dam_break_courant0.05", "dam_break.toml", {"mps.courant=0.05"}}); }
 
-// 0.5 is the largest Courant number the scene parser accepts (mps.courant in (0, 0.5]).
-TEST(Hard, DamBreakLargestCourant) { runAndExpect({"dam_break_courant0.5", "dam_break.toml", {"mps.courant=0.5"}}); }
+// The largest Courant number the scene parser accepts (kMaxCourant, scene/scene.hpp).
+TEST(Hard, DamBreakLargestCourant) {
+  runAndExpect({fmt::format("dam_break_courant{}", kMaxCourant), "dam_break.toml", {fmt::format("mps.courant={}", kMaxCourant)}});
+}
 
 // The front hits the right wall at t = 0.26 s; then 10 s of sloshing, in the tall tank (hard::kTallDamBreakTank)
 // as interFoam's counterpart, with its loss over the top allowed (hard::kTallTankAllowedLoss).

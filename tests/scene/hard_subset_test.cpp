@@ -19,7 +19,8 @@ TEST(HardSubset, DamBreakCoarseL10) { runAndExpect({"subset_dam_break_L10", "dam
 
 TEST(HardSubset, DamBreakL20AtTheCourantExtremes) {
   runAndExpect({"subset_dam_break_L20_courant0.05", "dam_break.toml", {"mps.l0=0.0073", "mps.courant=0.05"}});
-  runAndExpect({"subset_dam_break_L20_courant0.5", "dam_break.toml", {"mps.l0=0.0073", "mps.courant=0.5"}});
+  runAndExpect({fmt::format("subset_dam_break_L20_courant{}", kMaxCourant), "dam_break.toml",
+                {"mps.l0=0.0073", fmt::format("mps.courant={}", kMaxCourant)}});
 }
 
 TEST(HardSubset, RunupSandH020Gamma05Coarse) {

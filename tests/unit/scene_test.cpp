@@ -121,7 +121,7 @@ TEST(Scene, OutOfRangeValuesAreRejected) {
   EXPECT_ERROR(replace(base(), "density = 1000.0", "density = -1000.0"), "test.toml:7",
                "key 'materials.water.density'", "> 0");
   EXPECT_ERROR(replace(base(), "l0 = 0.01", "l0 = 0.0"), "key 'mps.l0'", "> 0");
-  EXPECT_ERROR(replace(base(), "l0 = 0.01", "l0 = 0.01\ncourant = 0.9"), "key 'mps.courant'", "(0, 0.5]", "0.9");
+  EXPECT_ERROR(replace(base(), "l0 = 0.01", "l0 = 0.01\ncourant = 0.9"), "key 'mps.courant'", "(0, 0.3]", "0.9");
   EXPECT_ERROR(replace(base(), "height = 0.4", "height = 0.4\nsand_fraction = 1.5"), "key 'column.sand_fraction'",
                "[0, 1]");
   EXPECT_ERROR(replace(base(), "output = 0.01", "output = 2.0"), "key 'time.output'", "<= time.end");

@@ -35,7 +35,9 @@ TEST(StepTowards, SplitsTheIntervalIntoEqualStepsNoLongerThanAllowed) {
     }
     EXPECT_NEAR(left, 0.0, 1e-15);
     EXPECT_EQ(steps, static_cast<int>(std::ceil(remaining / allowed * (1.0 - 1e-12)))) << remaining;
-    if (remaining > allowed) EXPECT_GE(shortest, 0.5 * allowed) << remaining;
+    if (remaining > allowed) {
+      EXPECT_GE(shortest, 0.5 * allowed) << remaining;
+    }
   }
 }
 
