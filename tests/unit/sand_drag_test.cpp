@@ -17,6 +17,7 @@
 #include "mps/kernel.hpp"
 #include "mps/neighbours.hpp"
 #include "test_lattice.hpp"
+#include "unit_scene.hpp"
 
 using namespace mpsv;
 using namespace mpsv::mps;
@@ -24,40 +25,9 @@ using namespace mpsv::mps;
 namespace {
 
 Scene sandScene(double grain_diameter) {
-  return parseScene(fmt::format(R"([scene]
-name = "drag"
-effects = ["multi_density", "gravity", "pressure", "sand_drag"]
-[physics]
-gravity = [0.0, -9.81]
-[materials.water]
-density = 1000.0
-viscosity = 1.0e-6
-[materials.sand]
-density = 2650.0
-{}
-[domain]
-min = [-1.0, -1.0]
-max = [1.0, 1.0]
-[[walls]]
-name = "far"
-points = [[-1.0, 1.0], [-1.0, -1.0]]
-[[pools]]
-name = "water"
-x_min = -0.5
-x_max = 0.5
-level = 0.5
-[mps]
-l0 = 0.005
-[foam]
-cell = 0.005
-[time]
-end = 1.0
-output = 0.1
-[probes]
-bed = [[-1.0, -1.0], [1.0, -1.0]]
-)",
-                                grain_diameter > 0.0 ? fmt::format("grain_diameter = {}", grain_diameter) : ""),
-                    "sand_drag_test.toml");
+  const std::string grain = grain_diameter > 0.0 ? fmt::format("grain_diameter = {}", grain_diameter) : "";
+  return test::unitScene("sand_drag", R"("multi_density", "gravity", "pressure", "sand_drag")",
+                         "[materials.sand]\ndensity = 2650.0\n" + grain);
 }
 
 double fergusonChurch(double d) {

@@ -10,6 +10,7 @@
 #include "mps/neighbours.hpp"
 #include "mps/simulation.hpp"
 #include "scene/scene.hpp"
+#include "unit_scene.hpp"
 
 using namespace mpsv;
 using namespace mpsv::mps;
@@ -44,36 +45,7 @@ TEST(StepTowards, SplitsTheIntervalIntoEqualStepsNoLongerThanAllowed) {
 // A collision moves its particles by dt dv; one that is moved onto a third particle collides with it in the same
 // step, so no pair within the collision distance is left approaching (and momentum is conserved).
 TEST(Collision, ResolvesTheContactItsOwnDisplacementCreates) {
-  const Scene scene = parseScene(R"([scene]
-name = "collide"
-effects = ["collision"]
-[physics]
-gravity = [0.0, -9.81]
-[materials.water]
-density = 1000.0
-viscosity = 1.0e-6
-[domain]
-min = [-1.0, -1.0]
-max = [1.0, 1.0]
-[[walls]]
-name = "far"
-points = [[-1.0, 1.0], [-1.0, -1.0]]
-[[pools]]
-name = "water"
-x_min = -0.5
-x_max = 0.5
-level = 0.5
-[mps]
-l0 = 0.005
-[foam]
-cell = 0.005
-[time]
-end = 1.0
-output = 0.1
-[probes]
-bed = [[-1.0, -1.0], [1.0, -1.0]]
-)",
-                                 "collision_test.toml");
+  const Scene scene = test::unitScene("collision", R"("collision")");
   auto collision = EffectRegistry::instance().create("collision", scene);
   const double l0 = 0.005, u = 2.0, dt = l0 / (3.0 * u);
   const KernelSet kernel = KernelSet::make(l0, 2.1, 3.1);
