@@ -27,6 +27,7 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   const std::vector<double>* density = s.particle_density;
   const LaplacianModel* model = s.laplacian;
   const double re = model ? model->radius() : k.re_lap;
+  const SurfaceCondition* surface = s.surface;
 
   // CSR, one row per unknown, in one pass over the neighbour list (the largest array of the step): each row is
   // filled at its bound (diagonal + every listed neighbour) in parallel, then the rows are packed. The buffers are
@@ -52,9 +53,12 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
       if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
       double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
       if (density) c *= 2.0 * rho0 / ((*density)[i] + (*density)[nb->j]);  // multi_density only
-      diag += c;
       const int col = unknown_of_[nb->j];
-      if (col < 0) continue;  // Dirichlet neighbour: p = 0
+      if (col < 0) {  // a surface neighbour: the Dirichlet condition, its ghost-fluid share on the diagonal
+        diag += surface ? c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r) : c;
+        continue;
+      }
+      diag += c;
       inner[pos] = col;
       values[pos] = -c;
       ++pos;
@@ -78,12 +82,39 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   }
 }
 
+// Each surface particle j gets the value the rows of its unknown neighbours i assumed at j: their ghost-fluid
+// extrapolation (1 - share_ij) p_i, averaged with the pair coefficients.
+void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const KernelSet& k,
+                                  const PpeSettings& s) const {
+  const SurfaceCondition& surface = *s.surface;
+  const double a = 2.0 * kDim / (k.lambda * k.n0_lap);
+  const LaplacianModel* model = s.laplacian;
+  const double re = model ? model->radius() : k.re_lap;
+  const auto n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
+  for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
+    if (!p.surface[j]) continue;
+    double sum = 0.0, weights = 0.0;
+    for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
+      if (nb->r >= re || unknown_of_[nb->j] < 0) continue;
+      double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
+      if (s.particle_density) c *= 2.0 * s.reference_density / ((*s.particle_density)[j] + (*s.particle_density)[nb->j]);
+      // The pair seen from the unknown nb->j towards j.
+      const double share = surface.share(p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r);
+      sum += c * (1.0 - share) * p.p[nb->j];
+      weights += c;
+    }
+    p.p[j] = weights > 0.0 ? sum / weights : 0.0;
+  }
+}
+
 PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const KernelSet& k, double dt,
                                  const std::vector<double>& source, const PpeSettings& s) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   PpeResult result;
   const auto t0 = Clock::now();
+  if (s.surface) s.surface->prepare(p, nl, k);
   assemble(p, nl, k, dt, source, s);
   const auto t1 = Clock::now();
   result.assemble_seconds = seconds(t0, t1);
@@ -101,6 +132,7 @@ PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const Ke
     result.converged = cg.converged && preconditioner.ok();
   }
   for (std::size_t i = 0; i < p.size(); ++i) p.p[i] = unknown_of_[i] >= 0 ? solution_[unknown_of_[i]] : 0.0;
+  if (s.surface && s.surface->extrapolates()) fillSurface(p, nl, k, s);
   return result;
 }
 

@@ -6,7 +6,8 @@
 // with c_ij = (2d / (lambda n0_lap)) w(r_ij, re_lap) * 2 rho_ref / (rho_i + rho_j) (the harmonic density of the
 // pair) when the settings carry a per-particle density, and c_ij = (2d / (lambda n0_lap)) w(r_ij, re_lap) (the
 // standard MPS matrix) for a single fluid. Unknowns: fluid and wall particles that are
-// not on the free surface; surface particles are Dirichlet p = 0. Solved by preconditioned CG (mps/pcg.hpp) with
+// not on the free surface; surface particles carry the scene's free-surface condition (mps/surface_condition.hpp;
+// the standard one is p = 0 at their centres). Solved by preconditioned CG (mps/pcg.hpp) with
 // the scene's preconditioner (ICCG's zero-fill incomplete Cholesky, mps/ic0.hpp, or AMG, mps/amg.hpp),
 // warm-started from the last pressure.
 #pragma once
@@ -20,6 +21,7 @@
 #include "mps/laplacian_model.hpp"
 #include "mps/neighbours.hpp"
 #include "mps/particles.hpp"
+#include "mps/surface_condition.hpp"
 
 namespace mpsv::mps {
 
@@ -37,6 +39,9 @@ struct PpeSettings {
   // The CG preconditioner ([mps] preconditioner, mps/preconditioner.hpp), rebuilt for every solve. Null: the
   // solver's own zero-fill incomplete Cholesky with 2 blocks (the classic ICCG up to the block cut).
   Preconditioner* preconditioner = nullptr;
+  // Where p = 0 sits ([mps] surface_condition, mps/surface_condition.hpp). Null: at the surface particles'
+  // centres.
+  SurfaceCondition* surface = nullptr;
 };
 
 struct PpeResult {
@@ -52,7 +57,7 @@ struct PpeResult {
 class PressurePoisson {
  public:
   // Solves for particles.p at the current positions with the source b (one value per particle, read at the
-  // unknowns); writes p (0 on the surface and at dummies).
+  // unknowns); writes p (at surface particles the value the surface condition extrapolates, 0 at dummies).
   PpeResult solve(Particles& particles, const NeighbourList& nl, const KernelSet& kernel, double dt,
                   const std::vector<double>& source, const PpeSettings& settings);
 
@@ -65,6 +70,8 @@ class PressurePoisson {
  private:
   void assemble(const Particles& particles, const NeighbourList& nl, const KernelSet& kernel, double dt,
                 const std::vector<double>& source, const PpeSettings& settings);
+  void fillSurface(Particles& particles, const NeighbourList& nl, const KernelSet& kernel,
+                   const PpeSettings& settings) const;
 
   std::vector<int> unknown_of_;  // particle -> unknown, -1 if none
   std::vector<int> particle_of_;

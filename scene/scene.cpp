@@ -512,6 +512,9 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
     m.pressure_gradient = r.text("pressure_gradient", "a gradient model name such as \"min\" or \"own_ds\"",
                                  m.pressure_gradient);
     m.laplacian = r.text("laplacian", "a Laplacian model name such as \"standard\" or \"hl\"", m.laplacian);
+    m.surface_condition = r.text("surface_condition",
+                                 "a free-surface condition name such as \"particle_centres\" or \"half_spacing_out\"",
+                                 m.surface_condition);
     m.pnd_relaxation = r.number("pnd_relaxation", "a relaxation in (0, 1]", 0.0, 1.0, true, m.pnd_relaxation);
     m.compressibility = r.number("compressibility", "a compressibility >= 0 in 1/Pa", 0.0, 1e-3, false,
                                  m.compressibility);

@@ -80,6 +80,9 @@ struct MpsNumerics {
   std::string laplacian = "standard";   // PPE Laplacian model: "standard" (Koshizuka & Oka), "hl" (Khayyer & Gotoh)
   std::string pressure_gradient = "min";  // gradient model: "min" (standard), "own_ds" (own reference + dynamic
                                          // stabilisation, Tsuruta, Khayyer & Gotoh 2013)
+  // Where the PPE's p = 0 sits: "particle_centres" (standard), "half_spacing_out" (l0/2 outside the surface
+  // particles, ghost-fluid extrapolation; mps/schemes/surface_half_spacing_out.cpp).
+  std::string surface_condition = "particle_centres";
   double pnd_relaxation = 0.2;       // relaxation of the PND source term
   double compressibility = 0.45e-9;  // artificial compressibility of the PPE [1/Pa]
   double collision_distance = 0.5;   // in l0

@@ -14,6 +14,7 @@
 #include "mps/preconditioner.hpp"
 #include "mps/pressure_gradient.hpp"
 #include "mps/pressure_source.hpp"
+#include "mps/surface_condition.hpp"
 
 namespace mpsv::mps {
 namespace {
@@ -28,13 +29,16 @@ class Pressure final : public Effect {
         laplacian_name_(scene.mps.laplacian),
         laplacian_(LaplacianModelRegistry::instance().create(scene.mps.laplacian, scene)),
         preconditioner_name_(scene.mps.preconditioner),
-        preconditioner_(PreconditionerRegistry::instance().create(scene.mps.preconditioner, scene)) {
+        preconditioner_(PreconditionerRegistry::instance().create(scene.mps.preconditioner, scene)),
+        surface_name_(scene.mps.surface_condition),
+        surface_(SurfaceConditionRegistry::instance().create(scene.mps.surface_condition, scene)) {
     settings_.laplacian = laplacian_.get();
     settings_.compressibility = scene.mps.compressibility;
     settings_.reference_density = scene.water.density;
     settings_.tolerance = scene.mps.cg_tolerance;
     settings_.max_iterations = scene.mps.cg_max_iterations;
     settings_.preconditioner = preconditioner_.get();
+    settings_.surface = surface_.get();
   }
   Stage stage() const override { return Stage::Projection; }
   std::vector<Stage> requiredStages() const override { return {Stage::Surface}; }
@@ -90,9 +94,10 @@ class Pressure final : public Effect {
 
   std::string describe() const override {
     return fmt::format(
-        "PPE with {} and the {} (compressibility {} 1/Pa), CG preconditioned by the {} to relative residual {} (at "
-        "most {} iterations), p < 0 clipped; u' = -(dt/rho) grad p ({})",
-        source_->describe(), laplacian_->describe(), settings_.compressibility, preconditioner_->describe(),
+        "PPE with {} and the {} (compressibility {} 1/Pa), {}, CG preconditioned by the {} to relative residual {} "
+        "(at most {} iterations), p < 0 clipped; u' = -(dt/rho) grad p ({})",
+        source_->describe(), laplacian_->describe(), settings_.compressibility, surface_->describe(),
+        preconditioner_->describe(),
         settings_.tolerance, settings_.max_iterations, gradient_->describe());
   }
   nlohmann::json settings() const override {
@@ -103,6 +108,8 @@ class Pressure final : public Effect {
             {"laplacian", laplacian_name_},
             {"laplacian_model", laplacian_->describe()},
             {"compressibility", settings_.compressibility},
+            {"surface_condition", surface_name_},
+            {"surface_condition_model", surface_->describe()},
             {"solver", "deterministic parallel preconditioned CG"},
             {"preconditioner", preconditioner_name_},
             {"preconditioner_model", preconditioner_->describe()},
@@ -119,6 +126,8 @@ class Pressure final : public Effect {
   std::unique_ptr<LaplacianModel> laplacian_;
   std::string preconditioner_name_;
   std::unique_ptr<Preconditioner> preconditioner_;
+  std::string surface_name_;
+  std::unique_ptr<SurfaceCondition> surface_;
   std::vector<double> b_;
   PpeSettings settings_;
   PressurePoisson ppe_;

@@ -10,7 +10,7 @@
 //   above it, n = 0.992 n0) lowers that row's pressure through the PND term of the source. Leaving that deficit out
 //   of the source (compressions only within re of the surface) lifted the top row by 0.03 l0 and made the drift
 //   worse (0.13 l0 instead of 0.07 l0): the deficit term happens to offset the one-sided Laplacian there.
-// Largest displacement over 1 s, l0 = 5 mm (bed pressure within 0.5 % of rho g h in every case that ran):
+// Largest displacement over 1 s, l0 = 5 mm (the bed wall layer within 0.5 % of rho g h, h the depth below the top row, in every case that ran):
 //   min gradient, PND source ........................................ about 9 l0 (lattice sliding mode)
 //   corrected_ds, PND (relax 0.2), dt 1e-3 s .......................... 0.71 l0
 //   corrected_ds, PND, dt 5e-4 s ..................................... 0.14 l0
@@ -21,6 +21,9 @@
 //   corrected_ds_wet, mixed relax 0.03, HL, dt 5e-4 s ................. 0.065 l0 (4.7 l0 after 10 s: it grows)
 //   corrected_ds_wet, mixed relax 0.02, standard Laplacian (the scene) . 0.073 l0 (0.27 l0 after 10 s, bounded)
 //   corrected_ds_wet, mixed relax 0.01, standard Laplacian ............ 0.094 l0 (0.29 l0 after 10 s)
+// With p = 0 l0/2 above the top row (surface_condition "half_spacing_out", session 6) the drift is unchanged (0.237 l0
+// after 5 s), and the bottom row carries rho g times its depth below the pool level within 0.3 % (-2.4 % with p = 0 at
+// the top row's centres).
 // Over 10 s (tests/hard, StillWaterTenSeconds) no variant stays within 0.1 l0.
 #include <gtest/gtest.h>
 
@@ -41,14 +44,14 @@ TEST(HydrostaticMps, PressureAtTheBottomIsRhoGHAndParticlesStayPut) {
   const std::vector<double> x0(p.x.begin(), p.x.end()), y0(p.y.begin(), p.y.end());
   const double l0 = scene.mps.l0, h = scene.pools.at(0).level, rho = scene.water.density, g = -scene.gravity.y;
 
-  // The pressure at the bottom: the bed's pressure-carrying wall layer (centres l0/2 below the bed line, away
-  // from the side walls), time-averaged over the last 0.2 s (the PPE's pressure oscillates step to step). Its
-  // depth below the top particle row, where the surface condition p = 0 sits, is exactly h.
+  // The pressure at the bottom: the bottom fluid row away from the side walls, time-averaged over the last 0.2 s
+  // (the PPE's pressure oscillates step to step), against rho g times its depth below the pool level (the
+  // scene's surface condition puts p = 0 there, l0/2 above the top row's centres).
   std::vector<std::size_t> bed;
-  for (std::size_t i = 0; i < first; ++i)
-    if (p.kind[i] == mps::Kind::Wall && std::abs(p.y[i] + 0.5 * l0) < 1e-9 && p.x[i] > 2 * l0 && p.x[i] < 0.2 - 2 * l0)
-      bed.push_back(i);
+  for (std::size_t i = first; i < n; ++i)
+    if (p.y[i] < l0 && p.x[i] > 2 * l0 && p.x[i] < 0.2 - 2 * l0) bed.push_back(i);
   ASSERT_FALSE(bed.empty());
+  const double bed_depth = h - p.y[bed.front()];
   double sum_p = 0.0;
   long samples = 0;
   double drift = 0.0;  // largest displacement of any particle at any step
@@ -63,12 +66,12 @@ TEST(HydrostaticMps, PressureAtTheBottomIsRhoGHAndParticlesStayPut) {
   }
   ASSERT_GT(samples, 0);
   const double bottom = sum_p / samples;
-  const double expected = rho * g * h;
-  std::printf("hydrostatic tank: %zu fluid particles, %ld steps; bed pressure %.1f Pa, rho g h = %.1f Pa "
+  const double expected = rho * g * bed_depth;
+  std::printf("hydrostatic tank: %zu fluid particles, %ld steps; bottom row pressure %.1f Pa, rho g depth = %.1f Pa "
               "(%.2f %%); largest displacement over the run %.4f l0; max speed %.2e m/s\n",
               n - first, sim.totals().steps, bottom, expected, 100.0 * (bottom - expected) / expected, drift / l0,
               sim.maxSpeed());
-  EXPECT_NEAR(bottom, expected, 0.05 * expected);
+  EXPECT_NEAR(bottom, expected, 0.02 * expected);
   EXPECT_LT(drift, 0.1 * l0);
   EXPECT_EQ(p.size(), n);  // nothing lost
   EXPECT_EQ(sim.totals().wall_crossings, 0);

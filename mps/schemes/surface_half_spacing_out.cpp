@@ -1,0 +1,69 @@
+// The free surface half a spacing outside the surface particles ("half_spacing_out"): a particle stands for the
+// area l0^2 around its centre, so the water of a flat surface ends l0/2 above the top row's centres, and that is
+// where p = 0 belongs. With p = 0 at the centres (the standard condition) the whole field is short of
+// rho |a_n| l0/2: in still water the bottom row carries rho g (h - l0) instead of rho g (h - l0/2), -2.6 % at 20
+// rows (tests/hard StillWaterTenSeconds), and the column of a dam break is driven by a head l0/2 too low.
+// For a fluid surface particle j with outward unit normal n_j (from the number-density gradient, over every
+// non-dummy neighbour within re_n), the surface is the line at l0/2 beyond j along n_j; the pair from the unknown
+// i through j (unit vector e) meets it at the distance r_ij + d from i, d = (l0/2) / max(e . n_j, 1/2) (d at most
+// l0 for pairs that run along the surface), so share_ij = r_ij / (r_ij + d). A surface particle without a clear
+// normal (|sum| < 5 % of n0: a lone particle or a thin sheet) takes d = l0/2. Wall particles on the surface (dry
+// walls) keep p = 0 at their centres: the fluid's edge is not beyond them.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mps/surface_condition.hpp"
+
+namespace mpsv::mps {
+namespace {
+
+class SurfaceHalfSpacingOut final : public SurfaceCondition {
+ public:
+  explicit SurfaceHalfSpacingOut(const Scene& s) : half_(0.5 * s.mps.l0) {}
+
+  void prepare(const Particles& p, const NeighbourList& nl, const KernelSet& k) override {
+    const auto n = static_cast<long>(p.size());
+    nx_.assign(p.size(), 0.0);
+    ny_.assign(p.size(), 0.0);
+    const double clear = 0.05 * k.n0;
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
+    for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
+      if (!p.surface[j]) continue;
+      double sx = 0.0, sy = 0.0;
+      for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
+        if (nb->r >= k.re_n || nb->r <= 0.0) continue;
+        const double w = weight(nb->r, k.re_n) / nb->r;
+        sx -= w * nb->dx;  // away from the neighbours
+        sy -= w * nb->dy;
+      }
+      const double norm = std::hypot(sx, sy);
+      if (norm < clear) continue;  // no clear normal: share from d = l0/2
+      nx_[j] = sx / norm;
+      ny_[j] = sy / norm;
+    }
+  }
+
+  double share(const Particles& p, int j, double ex, double ey, double r) const override {
+    if (p.kind[j] != Kind::Fluid) return 1.0;  // a dry wall: p = 0 at its centre
+    const bool has_normal = nx_[j] != 0.0 || ny_[j] != 0.0;
+    const double cosine = has_normal ? std::clamp(ex * nx_[j] + ey * ny_[j], 0.5, 1.0) : 1.0;
+    return r / (r + half_ / cosine);
+  }
+  bool extrapolates() const override { return true; }
+  std::string describe() const override {
+    return fmt::format("p = 0 on the surface l0/2 = {:.4g} m outside the surface particles (ghost-fluid "
+                       "extrapolation along each pair, normals from the number-density gradient)",
+                       half_);
+  }
+
+ private:
+  double half_;
+  std::vector<double> nx_, ny_;  // outward unit normal of each fluid surface particle (0, 0: none)
+};
+
+}  // namespace
+MPSV_REGISTER_SURFACE_CONDITION(SurfaceHalfSpacingOut, "half_spacing_out");
+}  // namespace mpsv::mps
