@@ -18,24 +18,28 @@ if [ ! -f "$out/foam/run.json" ]; then
   "$bin" foam "$scene" --out "$out/foam" --force --quiet --set foam.cell="$cell" > "$out/foam.log" 2>&1 ||
     { echo "interFoam run failed: $out/foam.log"; exit 1; }
 fi
+# Each entry changes the standard scheme (the source study's) in the named parts only.
+standard="mps.pressure_source=pnd mps.pressure_gradient=min mps.laplacian=standard mps.surface_condition=particle_centres"
 schemes=(
-  "standard|mps.pressure_source=pnd mps.pressure_gradient=min mps.laplacian=standard"
-  "HL|mps.pressure_source=pnd mps.laplacian=hl"
+  "standard|"
+  "HL|mps.laplacian=hl"
   "HS|mps.pressure_source=hs"
   "HS+ECS|mps.pressure_source=hs_ecs"
   "HS+ECS_lattice|mps.pressure_source=hs_ecs_lattice"
   "HS+ECS+HL|mps.pressure_source=hs_ecs mps.laplacian=hl"
-  "CMPS|mps.pressure_source=pnd mps.pressure_gradient=cmps"
+  "CMPS|mps.pressure_gradient=cmps"
   "mixed|mps.pressure_source=mixed"
   "HS+ECS+HL+CMPS|mps.pressure_source=hs_ecs mps.laplacian=hl mps.pressure_gradient=cmps"
+  "surface_l0/2|mps.surface_condition=half_spacing_out"
+  "HS+ECS_lat+l0/2|mps.pressure_source=hs_ecs_lattice mps.surface_condition=half_spacing_out"
 )
 printf "%-16s %8s %7s %8s %8s %8s %9s %9s  %s\n" scheme wall_s steps ppe_it "mean|dT|" rms_dT front_rms front_max status
 base=""
 for entry in "${schemes[@]}"; do
   name=${entry%%|*}
   sets=""
-  for s in ${entry#*|}; do sets="$sets --set $s"; done
-  dir="$out/$(echo "$name" | tr '+' '_')"
+  for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
+  dir="$out/$(echo "$name" | tr '+/' '__')"
   # shellcheck disable=SC2086
   OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet --set mps.l0="$l0" \
     --set time.end=0.2588 $sets > "$dir.log" 2>&1
