@@ -26,6 +26,18 @@
 // field, and the corrective matrix turns that into a push down and away from the wall on the corner particle
 // (about 0.75 m/s2 at l0 = 5 mm). Leaving dry walls out keeps a linear field exact at the corner (the corrective
 // matrix fills the one-sided neighbourhood), and the tank stays within 0.07 l0 for 1 s instead of 0.19 l0 (mixed source 0.03, HL Laplacian).
+//
+// "corrected_ds_fluid" takes the fluid particles alone as pressure partners (the dynamic stabilisation still acts
+// on every neighbour, so walls keep repelling closer than d_A). Why (measured, session 6, still-water tank of
+// tests/hard StillWaterTenSeconds): the wall row's PPE source (the divergence of u* against the fixed wall) and its
+// Laplacian (one-sided: dummies carry no pressure) put the wall's reaction on the wall row and the first fluid row
+// in a different ratio from the one a linear field needs (0.49 : 0.49 against 0.72 : 0.27 of rho g / l0 at
+// re 2.1 / 3.1), so the solved pressure zig-zags next to the bed (wall row -5.8 Pa, rows 0 and 1 +3.1 and -3.6 Pa
+// off rho g depth at l0 = 5 mm). With the wall row as a partner the first fluid rows feel the fixed wall lattice
+// through it, and a sliding of the rows near the bed grows from t = 2.7 s at about 4/s, to 0.24 l0 (0.28 l0 in
+// 10 s); with fluid partners only the gradient is blind to where the wall lattice lies, and the tank stays within
+// 0.08 l0 for 10 s. The fluid's own field still holds it up: the corrective matrix makes the one-sided gradient
+// exact for a linear field.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -39,8 +51,10 @@ namespace {
 
 class OwnReferenceStabilisedGradient : public PressureGradient {
  public:
-  OwnReferenceStabilisedGradient(const Scene& s, bool corrected, bool wet_walls_only = false)
-      : d_a_(s.mps.l0), rho0_(s.water.density), corrected_(corrected), wet_walls_only_(wet_walls_only) {}
+  // Which pressure-carrying neighbours are partners of term (1).
+  enum class Partners { All, WetWalls, FluidOnly };
+  OwnReferenceStabilisedGradient(const Scene& s, bool corrected, Partners partners = Partners::All)
+      : d_a_(s.mps.l0), rho0_(s.water.density), corrected_(corrected), partners_(partners) {}
   void compute(const StepContext& ctx, std::vector<double>& gx, std::vector<double>& gy) const override {
     const Particles& p = ctx.particles;
     const NeighbourList& nl = ctx.neighbours;
@@ -57,7 +71,7 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
         if (r >= re || r <= 0.0) continue;
         const int j = nb->j;
         const double wr2 = weight(r, re) / (r * r);
-        if (p.carriesPressure(j) && !(wet_walls_only_ && p.kind[j] == Kind::Wall && p.surface[j])) {
+        if (isPartner(p, j)) {
           const double f = (p.p[j] - p.p[i]) * wr2;
           sx += f * nb->dx;
           sy += f * nb->dy;
@@ -97,16 +111,28 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
     return fmt::format("{}own-pressure gradient{} + dynamic stabilisation (Tsuruta, Khayyer & Gotoh 2013) below d_A = "
                        "{:.4g} m",
                        corrected_ ? "corrective-matrix (Khayyer & Gotoh 2011) " : "",
-                       wet_walls_only_ ? " (partners: fluid and wetted walls; walls on the surface are dry)" : "", d_a_);
+                       partners_ == Partners::WetWalls   ? " (partners: fluid and wetted walls; walls on the surface are dry)"
+                       : partners_ == Partners::FluidOnly ? " (partners: fluid only)"
+                                                          : "",
+                       d_a_);
   }
 
  private:
   // Below this smallest eigenvalue of M (lattice value 1/d = 0.5) the neighbourhood is too one-sided to invert
   // (splashes, isolated particles): the uncorrected form is used there.
   static constexpr double kMinEigen = 0.1;
+  bool isPartner(const Particles& p, int j) const {
+    if (!p.carriesPressure(j)) return false;
+    switch (partners_) {
+      case Partners::WetWalls: return !(p.kind[j] == Kind::Wall && p.surface[j]);  // a dry wall is no partner
+      case Partners::FluidOnly: return p.kind[j] == Kind::Fluid;
+      case Partners::All: break;
+    }
+    return true;
+  }
   double d_a_, rho0_;
   bool corrected_;
-  bool wet_walls_only_;  // dry (surface-flagged) wall particles are no pressure partners
+  Partners partners_;
 };
 
 class OwnDs final : public OwnReferenceStabilisedGradient {
@@ -120,11 +146,17 @@ class CorrectedDs final : public OwnReferenceStabilisedGradient {
 
 class CorrectedDsWet final : public OwnReferenceStabilisedGradient {
  public:
-  explicit CorrectedDsWet(const Scene& s) : OwnReferenceStabilisedGradient(s, true, true) {}
+  explicit CorrectedDsWet(const Scene& s) : OwnReferenceStabilisedGradient(s, true, Partners::WetWalls) {}
+};
+
+class CorrectedDsFluid final : public OwnReferenceStabilisedGradient {
+ public:
+  explicit CorrectedDsFluid(const Scene& s) : OwnReferenceStabilisedGradient(s, true, Partners::FluidOnly) {}
 };
 
 }  // namespace
 MPSV_REGISTER_PRESSURE_GRADIENT(OwnDs, "own_ds");
 MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDs, "corrected_ds");
 MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDsWet, "corrected_ds_wet");
+MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDsFluid, "corrected_ds_fluid");
 }  // namespace mpsv::mps

@@ -5,10 +5,14 @@
 // rows (tests/hard StillWaterTenSeconds), and the column of a dam break is driven by a head l0/2 too low.
 // For a fluid surface particle j with outward unit normal n_j (from the number-density gradient, over every
 // non-dummy neighbour within re_n), the surface is the line at l0/2 beyond j along n_j; the pair from the unknown
-// i through j (unit vector e) meets it at the distance r_ij + d from i, d = (l0/2) / max(e . n_j, 1/2) (d at most
-// l0 for pairs that run along the surface), so share_ij = r_ij / (r_ij + d). A surface particle without a clear
-// normal (|sum| < 5 % of n0: a lone particle or a thin sheet) takes d = l0/2. Wall particles on the surface (dry
-// walls) keep p = 0 at their centres: the fluid's edge is not beyond them.
+// i through j (unit vector e, cos = e . n_j) meets it at the distance r_ij + d from i, d = (l0/2) / cos, so
+// share_ij = r_ij / (r_ij + d). Where the pair does not run clearly towards the surface the geometry says nothing
+// certain and the condition falls back to the standard one: d shrinks linearly from l0 at cos = 1/2 to 0 at cos = 0
+// (continuous), and d = 0 (p = 0 at j) for cos <= 0, for a surface particle without a clear normal (|sum| < 5 %
+// of n0: a lone particle or a thin sheet) and for wall particles on the surface (dry walls: the fluid's edge is
+// not beyond them). Why the fallback: with d = l0 for every pair below cos = 1/2 and d = l0/2 without a normal, the
+// impact and 10 s of sloshing (tests/hard) threw jets at 12.9 m/s and lost 7 particles over the 8L walls (allowed
+// 4.5; 5.7 m/s and none with the standard condition).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -40,17 +44,19 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
         sy -= w * nb->dy;
       }
       const double norm = std::hypot(sx, sy);
-      if (norm < clear) continue;  // no clear normal: share from d = l0/2
+      if (norm < clear) continue;  // no clear normal: the standard condition at j
       nx_[j] = sx / norm;
       ny_[j] = sy / norm;
     }
   }
 
   double share(const Particles& p, int j, double ex, double ey, double r) const override {
-    if (p.kind[j] != Kind::Fluid) return 1.0;  // a dry wall: p = 0 at its centre
-    const bool has_normal = nx_[j] != 0.0 || ny_[j] != 0.0;
-    const double cosine = has_normal ? std::clamp(ex * nx_[j] + ey * ny_[j], 0.5, 1.0) : 1.0;
-    return r / (r + half_ / cosine);
+    if (p.kind[j] != Kind::Fluid) return 1.0;      // a dry wall: p = 0 at its centre
+    if (nx_[j] == 0.0 && ny_[j] == 0.0) return 1.0;  // no clear normal
+    const double cosine = ex * nx_[j] + ey * ny_[j];
+    if (cosine <= 0.0) return 1.0;
+    const double d = cosine >= 0.5 ? half_ / cosine : 4.0 * half_ * cosine;  // l0 at cos = 1/2 from both sides
+    return r / (r + d);
   }
   bool extrapolates() const override { return true; }
   std::string describe() const override {

@@ -23,8 +23,10 @@
 //   corrected_ds_wet, mixed relax 0.01, standard Laplacian ............ 0.094 l0 (0.29 l0 after 10 s)
 // With p = 0 l0/2 above the top row (surface_condition "half_spacing_out", session 6) the drift is unchanged (0.237 l0
 // after 5 s), and the bottom row carries rho g times its depth below the pool level within 0.3 % (-2.4 % with p = 0 at
-// the top row's centres).
-// Over 10 s (tests/hard, StillWaterTenSeconds) no variant stays within 0.1 l0.
+// the top row's centres). What made the rows next to the bed slide was the wall row as a gradient partner
+// (mps/schemes/gradient_own_ds.cpp, "corrected_ds_fluid"):
+//   corrected_ds_fluid, mixed relax 0.02, standard Laplacian, half_spacing_out (the scene) 0.027 l0 (0.081 l0 after 10 s)
+// Over 10 s (tests/hard, StillWaterTenSeconds) only the last stays within 0.1 l0.
 #include <gtest/gtest.h>
 
 #include <cmath>

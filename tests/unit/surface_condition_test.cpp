@@ -125,3 +125,26 @@ TEST(SurfaceCondition, HalfSpacingOutKeepsThePpeSymmetricAndFillsTheSurfaceFromI
     EXPECT_GT(f.p.p[j], 0.0);
   }
 }
+
+TEST(SurfaceCondition, HalfSpacingOutFallsBackToTheStandardConditionWhereThePairDoesNotRunTowardsTheSurface) {
+  FlatSurface f;
+  auto c = f.condition("half_spacing_out");
+  const int j = static_cast<int>(f.p.size() - kHalf - 1);  // the top row's middle: normal straight up
+  ASSERT_TRUE(f.p.surface[j]);
+  const double r = kL0;
+  auto at = [&](double cosine) { return c->share(f.p, j, std::sqrt(1.0 - cosine * cosine), cosine, r); };
+  EXPECT_NEAR(at(0.5 + 1e-9), r / (r + kL0), 1e-8);  // d = l0 at cos = 1/2, from above ...
+  EXPECT_NEAR(at(0.5 - 1e-9), r / (r + kL0), 1e-8);  // ... and from below
+  EXPECT_NEAR(at(0.25), r / (r + 0.5 * kL0), 1e-12);
+  EXPECT_EQ(at(0.0), 1.0);  // along the surface: p = 0 at j
+  EXPECT_EQ(c->share(f.p, j, 0.0, -1.0, r), 1.0);  // from outside
+  // A lone surface particle (no clear normal) keeps p = 0 at its centre.
+  Particles lone;
+  lone.add(Kind::Fluid, 0.0, 0.0, 1000.0, 0);
+  lone.surface[0] = 1;
+  lone.n[0] = 0.0;
+  NeighbourList none;
+  buildNeighbours(lone, f.k.re_lap, none);
+  c->prepare(lone, none, f.k);
+  EXPECT_EQ(c->share(lone, 0, 0.0, 1.0, r), 1.0);
+}
