@@ -6,13 +6,19 @@
 // For a fluid surface particle j with outward unit normal n_j (from the number-density gradient, over every
 // non-dummy neighbour within re_n), the surface is the line at l0/2 beyond j along n_j; the pair from the unknown
 // i through j (unit vector e, cos = e . n_j) meets it at the distance r_ij + d from i, d = (l0/2) / cos, so
-// share_ij = r_ij / (r_ij + d). Where the pair does not run clearly towards the surface the geometry says nothing
-// certain and the condition falls back to the standard one: d shrinks linearly from l0 at cos = 1/2 to 0 at cos = 0
-// (continuous), and d = 0 (p = 0 at j) for cos <= 0, for a surface particle without a clear normal (|sum| < 5 %
-// of n0: a lone particle or a thin sheet) and for wall particles on the surface (dry walls: the fluid's edge is
-// not beyond them). Why the fallback: with d = l0 for every pair below cos = 1/2 and d = l0/2 without a normal, the
-// impact and 10 s of sloshing (tests/hard) threw jets at 12.9 m/s and lost 7 particles over the 8L walls (allowed
-// 4.5; 5.7 m/s and none with the standard condition).
+// share_ij = r_ij / (r_ij + d). For pairs flatter than 60 degrees to the surface d is capped at l0 (the line is
+// known near j only). Where the extrapolation does not apply the condition is the standard one (d = 0, p = 0 at
+// j): for cos <= 0 (the pair runs from outside j's surface into the fluid), for a surface particle without a
+// clear normal (|sum| < 5 % of n0: a lone particle, a thin sheet) and for wall particles on the surface (dry
+// walls: the fluid's edge is not beyond them).
+// Measured (session 6). Dam-break front RMS error against interFoam at 40 cells per L (`mpsverify study-cost`),
+// L/10 .. L/80: 2.22, 1.80, 0.90, 0.53 % (standard 3.37, 2.07, 0.42, 1.19 %). Violent flow: the impact and 10 s of
+// sloshing (tests/hard) stops at t = 0.93 s, a particle compressed among surface particles in the returning
+// wave's splash kicked to 15 m/s (the standard condition: 10 s, 5.7 m/s at most, nothing lost). Variants tried:
+// d = l0 also for cos <= 0 and d = l0/2 without a normal: better fronts (0.78 % at L/20) but 12.9 m/s jets and 7
+// particles lost over the 8L walls (allowed 4.5); d tapered to 0 as cos -> 0: the 10 s pass (8.6 m/s, 2 lost) but
+// the fronts are no better than the standard's (3.77, 2.35 % at L/10, L/20). So the dam break keeps the standard
+// condition; the still-water tank uses this one.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -55,8 +61,7 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
     if (nx_[j] == 0.0 && ny_[j] == 0.0) return 1.0;  // no clear normal
     const double cosine = ex * nx_[j] + ey * ny_[j];
     if (cosine <= 0.0) return 1.0;
-    const double d = cosine >= 0.5 ? half_ / cosine : 4.0 * half_ * cosine;  // l0 at cos = 1/2 from both sides
-    return r / (r + d);
+    return r / (r + half_ / std::max(cosine, 0.5));  // the planar distance, at most l0
   }
   bool extrapolates() const override { return true; }
   std::string describe() const override {
