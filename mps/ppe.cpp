@@ -28,6 +28,8 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   const LaplacianModel* model = s.laplacian;
   const double re = model ? model->radius() : k.re_lap;
   const SurfaceCondition* surface = s.surface;
+  const bool extrapolating = surface && surface->extrapolates();
+  if (extrapolating) shared_row_.assign(m, 0);
 
   // CSR, one row per unknown, in one pass over the neighbour list (the largest array of the step): each row is
   // filled at its bound (diagonal + every listed neighbour) in parallel, then the rows are packed. The buffers are
@@ -49,19 +51,32 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
     const int row_begin = bound[r];
     int pos = row_begin;
     double diag = diag_extra;
+    // With an extrapolating surface condition the Dirichlet couplings are summed apart, in full and shared, and
+    // the condition decides per row which one the diagonal takes (mps/surface_condition.hpp).
+    double dirichlet = 0.0, dirichlet_shared = 0.0, coupling = 0.0;
     for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
       if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
       double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
       if (density) c *= 2.0 * rho0 / ((*density)[i] + (*density)[nb->j]);  // multi_density only
       const int col = unknown_of_[nb->j];
-      if (col < 0) {  // a surface neighbour: the Dirichlet condition, its ghost-fluid share on the diagonal
-        diag += surface ? c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r) : c;
-        continue;
+      if (extrapolating) {
+        coupling += c;
+        if (col < 0) {
+          dirichlet += c;
+          dirichlet_shared += c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r);
+          continue;
+        }
       }
       diag += c;
+      if (col < 0) continue;  // a surface neighbour: p = 0 at its centre
       inner[pos] = col;
       values[pos] = -c;
       ++pos;
+    }
+    if (extrapolating) {
+      const bool shared = surface->extrapolatesRow(dirichlet, coupling);
+      diag += shared ? dirichlet_shared : dirichlet;
+      shared_row_[r] = shared;
     }
     inner[pos] = static_cast<int>(r);
     values[pos] = diag;
@@ -83,7 +98,7 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
 }
 
 // Each surface particle j gets the value the rows of its unknown neighbours i assumed at j: their ghost-fluid
-// extrapolation (1 - share_ij) p_i, averaged with the pair coefficients.
+// extrapolation (1 - share_ij) p_i (0 from a row that kept p = 0 at j), averaged with the pair coefficients.
 void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const KernelSet& k,
                                   const PpeSettings& s) const {
   const SurfaceCondition& surface = *s.surface;
@@ -96,11 +111,13 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
     if (!p.surface[j]) continue;
     double sum = 0.0, weights = 0.0;
     for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
-      if (nb->r >= re || unknown_of_[nb->j] < 0) continue;
+      const int row = unknown_of_[nb->j];
+      if (nb->r >= re || row < 0) continue;
       double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
       if (s.particle_density) c *= 2.0 * s.reference_density / ((*s.particle_density)[j] + (*s.particle_density)[nb->j]);
       // The pair seen from the unknown nb->j towards j.
-      const double share = surface.share(p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r);
+      const double share =
+          shared_row_[row] ? surface.share(p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r) : 1.0;
       sum += c * (1.0 - share) * p.p[nb->j];
       weights += c;
     }

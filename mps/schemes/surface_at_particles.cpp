@@ -11,6 +11,7 @@ class SurfaceAtParticleCentres final : public SurfaceCondition {
   void prepare(const Particles&, const NeighbourList&, const KernelSet&) override {}
   double share(const Particles&, int, double, double, double) const override { return 1.0; }
   bool extrapolates() const override { return false; }
+  bool extrapolatesRow(double, double) const override { return false; }
   std::string describe() const override { return "p = 0 at the surface particles' centres"; }
 };
 

@@ -11,14 +11,15 @@
 // j): for cos <= 0 (the pair runs from outside j's surface into the fluid), for a surface particle without a
 // clear normal (|sum| < 5 % of n0: a lone particle, a thin sheet) and for wall particles on the surface (dry
 // walls: the fluid's edge is not beyond them).
-// Measured (session 6). Dam-break front RMS error against interFoam at 40 cells per L (`mpsverify study-cost`),
-// L/10 .. L/80: 2.22, 1.80, 0.90, 0.53 % (standard 3.37, 2.07, 0.42, 1.19 %). Violent flow: the impact and 10 s of
-// sloshing (tests/hard) stops at t = 0.93 s, a particle compressed among surface particles in the returning
-// wave's splash kicked to 15 m/s (the standard condition: 10 s, 5.7 m/s at most, nothing lost). Variants tried:
-// d = l0 also for cos <= 0 and d = l0/2 without a normal: better fronts (0.78 % at L/20) but 12.9 m/s jets and 7
-// particles lost over the 8L walls (allowed 4.5); d tapered to 0 as cos -> 0: the 10 s pass (8.6 m/s, 2 lost) but
-// the fronts are no better than the standard's (3.77, 2.35 % at L/10, L/20). So the dam break keeps the standard
-// condition; the still-water tank uses this one.
+// Measured (session 6) on the dam break, front RMS error against interFoam at 40 cells per L over T in [0, 3]
+// (`mpsverify study-cost --set mps.surface_condition=half_spacing_out`), and on its impact and 10 s of sloshing
+// (the tests/hard case's scene): without the row rule (extrapolatesRow) the fronts were 2.22, 1.80, 0.90, 0.53 % at
+// L/10 .. L/80, but the sloshing stopped at t = 0.93 s: a particle compressed among surface particles in the
+// returning wave's splash took a pressure 1/share times the standard one and its neighbours' filled pressures
+// threw it to 15 m/s. With d = l0 also for cos <= 0 and d = l0/2 without a normal: 0.78 % at L/20 but 12.9 m/s
+// jets and 7 particles lost over the 8L walls (allowed 4.5). With the row rule (this code): 3.42, 1.10, 1.15 % at
+// L/10, L/20, L/40, and the 10 s of sloshing complete with nothing lost (6.2 m/s at most). The standard condition:
+// 3.37, 2.07, 0.42, 1.19 % and the sloshing likewise (5.7 m/s).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -64,6 +65,10 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
     return r / (r + half_ / std::max(cosine, 0.5));  // the planar distance, at most l0
   }
   bool extrapolates() const override { return true; }
+  // A particle whose coupling goes mostly to surface neighbours is itself at the surface (a splash, a thin
+  // jet): its surface neighbours lie on every side, no line l0/2 beyond them bounds the water, and the standard
+  // condition applies. Below a flat surface the first interior row sends 30 % of its coupling to the surface row.
+  bool extrapolatesRow(double dirichlet, double coupling) const override { return dirichlet <= 0.5 * coupling; }
   std::string describe() const override {
     return fmt::format("p = 0 on the surface l0/2 = {:.4g} m outside the surface particles (ghost-fluid "
                        "extrapolation along each pair, normals from the number-density gradient)",

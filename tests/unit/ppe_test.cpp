@@ -56,7 +56,9 @@ TEST(PressurePoisson, SolveReachesTheRequestedResidualAndMatchesADirectSolve) {
   // Compressed fluid: positive pressure inside, zero on the surface.
   EXPECT_GT(b.p.p[mpsv::test::centreIndex(8)], 0.0);
   for (std::size_t i = 0; i < b.p.size(); ++i) {
-    if (b.p.surface[i]) EXPECT_EQ(b.p.p[i], 0.0);
+    if (b.p.surface[i]) {
+      EXPECT_EQ(b.p.p[i], 0.0);
+    }
   }
 }
 

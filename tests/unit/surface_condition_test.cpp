@@ -52,8 +52,11 @@ TEST(SurfaceCondition, ParticleCentresIsTheStandardDirichletCondition) {
   const std::vector<double> pa = f.p.p;
   b.solve(f.p, f.nl, f.k, 1e-3, source, named);
   EXPECT_EQ(pa, f.p.p);  // bitwise: the same system
-  for (std::size_t i = 0; i < f.p.size(); ++i)
-    if (f.p.surface[i]) EXPECT_EQ(f.p.p[i], 0.0);
+  for (std::size_t i = 0; i < f.p.size(); ++i) {
+    if (f.p.surface[i]) {
+      EXPECT_EQ(f.p.p[i], 0.0);
+    }
+  }
 }
 
 TEST(SurfaceCondition, HalfSpacingOutExtrapolatesALinearFieldToZeroHalfASpacingAboveAFlatSurface) {
@@ -146,4 +149,34 @@ TEST(SurfaceCondition, HalfSpacingOutCapsFlatPairsAndFallsBackToTheStandardCondi
   buildNeighbours(lone, f.k.re_lap, none);
   c->prepare(lone, none, f.k);
   EXPECT_EQ(c->share(lone, 0, 0.0, 1.0, r), 1.0);
+}
+
+TEST(SurfaceCondition, HalfSpacingOutKeepsTheStandardConditionForAParticleSurroundedBySurface) {
+  // A compressed particle in a splash: its neighbours are all on the surface, so no line l0/2 beyond them bounds
+  // the water; its row keeps p = 0 at their centres and they keep p = 0.
+  const mpsv::Scene scene = mpsv::test::unitScene("splash", "\"pressure\"");
+  Particles p = mpsv::test::lattice(2, 0.9 * kL0);
+  const KernelSet k = KernelSet::make(kL0, 2.1, 3.1);
+  NeighbourList nl;
+  buildNeighbours(p, k.re_lap, nl);
+  numberDensity(p, nl, k.re_n, p.n);
+  const std::size_t centre = mpsv::test::centreIndex(2);
+  for (std::size_t i = 0; i < p.size(); ++i) p.surface[i] = i != centre;
+  auto c = SurfaceConditionRegistry::instance().create("half_spacing_out", scene);
+  c->prepare(p, nl, k);
+  std::vector<double> source(p.size(), 1e6);
+  PpeSettings with_condition, standard;
+  with_condition.surface = c.get();
+  PressurePoisson a, b;
+  Particles q = p;
+  a.solve(p, nl, k, 1e-3, source, with_condition);
+  b.solve(q, nl, k, 1e-3, source, standard);
+  EXPECT_EQ(a.matrix().coeff(0, 0), b.matrix().coeff(0, 0));
+  EXPECT_EQ(p.p[centre], q.p[centre]);
+  EXPECT_GT(p.p[centre], 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (i != centre) {
+      EXPECT_EQ(p.p[i], 0.0);
+    }
+  }
 }
