@@ -46,6 +46,14 @@ TEST(Hard, DamBreakImpactAndTenSecondsOfSloshing) {
                 hard::kTallTankAllowedLoss});
 }
 
+// The same with p = 0 half a spacing outside the surface particles (the scheme that brings the L/20 front within
+// 2 %, mps/schemes/surface_half_spacing_out.cpp): violent splashes are where a surface condition breaks.
+TEST(Hard, DamBreakImpactAndTenSecondsOfSloshingHalfSpacingSurface) {
+  runAndExpect({"dam_break_slosh_10s_half_spacing_out", "dam_break.toml",
+                {"time.end=10.3", "time.snapshot=0.1", hard::kTallDamBreakTank, "mps.surface_condition=half_spacing_out"},
+                hard::kTallTankAllowedLoss});
+}
+
 // Still water for 10 s: the bottom row's pressure within 2 % of hydrostatic (rho g times the depth of each
 // particle below the pool level, time-averaged over the last second) and no particle drifting 0.1 l0.
 TEST(Hard, StillWaterTenSeconds) {
