@@ -9,6 +9,33 @@
 #include "mps/pcg.hpp"
 
 namespace mpsv::mps {
+namespace {
+
+// c_ij of mps/ppe.hpp: the Laplacian model's pair coefficient (the standard (2d/(lambda n0)) w without one), times
+// the pair's harmonic density factor when the settings carry a per-particle density.
+class PairCoefficient {
+ public:
+  PairCoefficient(const KernelSet& k, const PpeSettings& s)
+      : a_(2.0 * kDim / (k.lambda * k.n0_lap)),
+        model_(s.laplacian),
+        re_(model_ ? model_->radius() : k.re_lap),
+        rho0_(s.reference_density),
+        density_(s.particle_density) {}
+  double radius() const { return re_; }
+  double operator()(int i, int j, double r) const {
+    double c = model_ ? model_->coefficient(r) : a_ * weight(r, re_);
+    if (density_) c *= 2.0 * rho0_ / ((*density_)[i] + (*density_)[j]);  // multi_density only
+    return c;
+  }
+
+ private:
+  double a_;
+  const LaplacianModel* model_;
+  double re_, rho0_;
+  const std::vector<double>* density_;
+};
+
+}  // namespace
 
 void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, const KernelSet& k, double dt,
                                const std::vector<double>& source, const PpeSettings& s) {
@@ -21,12 +48,9 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
       particle_of_.push_back(static_cast<int>(i));
     }
   const auto m = static_cast<long>(particle_of_.size());
-  const double a = 2.0 * kDim / (k.lambda * k.n0_lap);
-  const double rho0 = s.reference_density;
-  const double diag_extra = s.compressibility * rho0 / (dt * dt);
-  const std::vector<double>* density = s.particle_density;
-  const LaplacianModel* model = s.laplacian;
-  const double re = model ? model->radius() : k.re_lap;
+  const double diag_extra = s.compressibility * s.reference_density / (dt * dt);
+  const PairCoefficient coefficient(k, s);
+  const double re = coefficient.radius();
   const SurfaceCondition* surface = s.surface;
   const bool extrapolating = surface && surface->extrapolates();
   if (extrapolating) shared_row_.assign(m, 0);
@@ -56,8 +80,7 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
     double dirichlet = 0.0, dirichlet_shared = 0.0, coupling = 0.0;
     for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
       if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
-      double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
-      if (density) c *= 2.0 * rho0 / ((*density)[i] + (*density)[nb->j]);  // multi_density only
+      const double c = coefficient(i, nb->j, nb->r);
       const int col = unknown_of_[nb->j];
       if (extrapolating) {
         coupling += c;
@@ -102,9 +125,8 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
 void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const KernelSet& k,
                                   const PpeSettings& s) const {
   const SurfaceCondition& surface = *s.surface;
-  const double a = 2.0 * kDim / (k.lambda * k.n0_lap);
-  const LaplacianModel* model = s.laplacian;
-  const double re = model ? model->radius() : k.re_lap;
+  const PairCoefficient coefficient(k, s);
+  const double re = coefficient.radius();
   const auto n = static_cast<long>(p.size());
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
@@ -113,8 +135,7 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
     for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
       const int row = unknown_of_[nb->j];
       if (nb->r >= re || row < 0) continue;
-      double c = model ? model->coefficient(nb->r) : a * weight(nb->r, re);
-      if (s.particle_density) c *= 2.0 * s.reference_density / ((*s.particle_density)[j] + (*s.particle_density)[nb->j]);
+      const double c = coefficient(nb->j, static_cast<int>(j), nb->r);
       // The pair seen from the unknown nb->j towards j.
       const double share =
           shared_row_[row] ? surface.share(p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r) : 1.0;
