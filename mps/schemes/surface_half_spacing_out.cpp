@@ -17,8 +17,8 @@
 // L/10 .. L/80, but the sloshing stopped at t = 0.93 s: a particle compressed among surface particles in the
 // returning wave's splash took a pressure 1/share times the standard one and its neighbours' filled pressures
 // threw it to 15 m/s. With d = l0 also for cos <= 0 and d = l0/2 without a normal: 0.78 % at L/20 but 12.9 m/s
-// jets and 7 particles lost over the 8L walls (allowed 4.5). With the row rule (this code): 3.42, 1.10, 1.15 % at
-// L/10, L/20, L/40, and the 10 s of sloshing complete with nothing lost (6.2 m/s at most). The standard condition:
+// jets and 7 particles lost over the 8L walls (allowed 4.5). With the row rule (this code): 3.42, 1.10, 1.15, 1.02 %
+// at L/10 .. L/80, and the 10 s of sloshing complete with nothing lost (7.8 m/s at most). The standard condition:
 // 3.37, 2.07, 0.42, 1.19 % and the sloshing likewise (5.7 m/s).
 #include <fmt/format.h>
 
