@@ -13,7 +13,7 @@ namespace {
 // a checkpoint resumes on the machine (and build) that wrote it, which is what an interrupted run needs.
 constexpr char kMagic[8] = {'M', 'P', 'S', 'V', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrderProbe = 0x01020304;
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 class Writer {
  public:
@@ -154,6 +154,7 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.put(r.accumulator);
   w.put(r.snapshot_index);
   w.put(r.series_bytes);
+  w.put(r.pressure_bytes);
   w.put<std::uint64_t>(r.snapshots.size());
   for (const auto& [t, name] : r.snapshots) w.put(t), w.put(name);
   w.put(r.wall_seconds);
@@ -207,6 +208,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
   p.accumulator = r.get<SeriesAccumulator>();
   p.snapshot_index = r.get<int>();
   p.series_bytes = r.get<std::uint64_t>();
+  p.pressure_bytes = r.get<std::uint64_t>();
   const auto snapshots = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < snapshots; ++k) {
     const double t = r.get<double>();
@@ -229,6 +231,9 @@ std::uint64_t runFingerprint(const Simulation& sim) {
   if (scene.probes.height_x) h.add(*scene.probes.height_x);
   if (const auto& box = scene.probes.reservoir)
     h.add(box->min.x), h.add(box->min.y), h.add(box->max.x), h.add(box->max.y);
+  for (const PressureSensor& sensor : scene.probes.pressure)
+    h.add(sensor.name), h.add(sensor.from.x), h.add(sensor.from.y), h.add(sensor.to.x), h.add(sensor.to.y);
+  h.add(scene.probes.pressure_band);
   const Particles& p = sim.particles();
   h.add(p.x), h.add(p.y), h.add(p.vx), h.add(p.vy), h.add(p.rho), h.add(p.kind), h.add(p.material);
   return h.value();

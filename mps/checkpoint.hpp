@@ -33,6 +33,7 @@ struct RunProgress {
   SeriesAccumulator accumulator;
   int snapshot_index = 0;                                 // the next snapshot's number
   std::uint64_t series_bytes = 0;                         // series.csv up to the last complete row
+  std::uint64_t pressure_bytes = 0;                       // pressure.csv likewise (0: the scene has no sensors)
   std::vector<std::pair<double, std::string>> snapshots;  // the .pvd entries so far
   double wall_seconds = 0.0;                              // spent by the run before the checkpoint
   int resumes = 0;                                        // how often the run was resumed before

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "compare/definitions.hpp"
+#include "compare/pressure_sensors.hpp"
 #include "mps/checkpoint.hpp"
 #include "mps/output.hpp"
 #include "mps/simulation.hpp"
@@ -33,6 +34,44 @@ compare::ParticleSample sampleOf(const Simulation& sim) {
     s.sand_share.push_back(share);
   }
   return s;
+}
+
+// One row of pressure.csv: the time and every sensor's reading of the fluid particles' pressure.
+std::string pressureRow(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  const Scene& scene = sim.scene();
+  std::vector<Vec2> position;
+  std::vector<double> pressure;
+  position.reserve(p.fluidCount());
+  pressure.reserve(p.fluidCount());
+  for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
+    position.push_back({p.x[i], p.y[i]});
+    pressure.push_back(p.p[i]);
+  }
+  const double band = scene.probes.pressure_band * scene.mps.l0;
+  std::string row = fmt::format("{:.6f}", sim.time());
+  for (const PressureSensor& sensor : scene.probes.pressure)
+    row += fmt::format(",{:.6g}", compare::particleSensorPressure(sensor, position, pressure, band));
+  row += '\n';
+  return row;
+}
+
+std::string pressureHeader(const Scene& scene) {
+  std::string header = "t";
+  for (const PressureSensor& sensor : scene.probes.pressure) header.append(",").append(sensor.name);
+  header += '\n';
+  return header;
+}
+
+// Reopens a row file of an interrupted run at its size at the checkpoint: rows written after it go.
+void reopenAt(const std::filesystem::path& file, std::uint64_t bytes, std::ofstream& stream) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec || size < bytes)
+    throw CheckpointError(
+        fmt::format("{}: shorter than at the checkpoint ({} bytes); cannot resume", file.string(), bytes));
+  std::filesystem::resize_file(file, bytes);
+  stream.open(file, std::ios::app);
 }
 
 const std::string kSeriesHeader = contract::seriesHeader(
@@ -87,7 +126,7 @@ nlohmann::json runRecord(const Simulation& sim, double wall, const std::string& 
 
 // Restores the state of an interrupted run from its checkpoint and reopens its output where the checkpoint left it.
 void resumeOutput(Simulation& sim, const std::filesystem::path& out, std::uint64_t fingerprint,
-                  RunProgress& progress_state, std::ofstream& series, PvdIndex& pvd) {
+                  RunProgress& progress_state, std::ofstream& series, std::ofstream& pressure, PvdIndex& pvd) {
   namespace fs = std::filesystem;
   const Scene& scene = sim.scene();
   const fs::path checkpoint_file = out / kCheckpointFile;
@@ -103,27 +142,26 @@ void resumeOutput(Simulation& sim, const std::filesystem::path& out, std::uint64
     throw CheckpointError(fmt::format("{}: {}", checkpoint_file.string(), e.what()));
   }
   progress_state = std::move(c.progress);
-  const fs::path series_file = out / contract::kSeriesFile;
-  std::error_code ec;
-  const auto size = fs::file_size(series_file, ec);
-  if (ec || size < progress_state.series_bytes)
-    throw CheckpointError(fmt::format("{}: shorter than at the checkpoint ({} bytes); cannot resume",
-                                      series_file.string(), progress_state.series_bytes));
-  fs::resize_file(series_file, progress_state.series_bytes);  // rows written after the checkpoint go
-  series.open(series_file, std::ios::app);
+  reopenAt(out / contract::kSeriesFile, progress_state.series_bytes, series);
+  if (!scene.probes.pressure.empty()) reopenAt(out / contract::kPressureFile, progress_state.pressure_bytes, pressure);
   for (const auto& [t, name] : progress_state.snapshots) pvd.add(t, name);
   ++progress_state.resumes;
   spdlog::info("resuming {} at t = {:.6f} s, step {}", scene.name, sim.time(), sim.totals().steps);
 }
 
-// Starts the output of a new run: the fixed particles, the series header.
-void startOutput(const Particles& p, const std::filesystem::path& out, RunProgress& progress_state,
-                 std::ofstream& series) {
+// Starts the output of a new run: the fixed particles, the series header (and the pressure sensors' header).
+void startOutput(const Simulation& sim, const std::filesystem::path& out, RunProgress& progress_state,
+                 std::ofstream& series, std::ofstream& pressure) {
   std::filesystem::create_directories(out / "snapshots");
-  writeVtu(out / "snapshots" / "walls.vtu", p, ParticleGroup::Fixed);
+  writeVtu(out / "snapshots" / "walls.vtu", sim.particles(), ParticleGroup::Fixed);
   series.open(out / contract::kSeriesFile);
   series << kSeriesHeader;
   progress_state.series_bytes = kSeriesHeader.size();
+  if (sim.scene().probes.pressure.empty()) return;
+  const std::string header = pressureHeader(sim.scene());
+  pressure.open(out / contract::kPressureFile);
+  pressure << header;
+  progress_state.pressure_bytes = header.size();
 }
 
 }  // namespace
@@ -143,13 +181,16 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
   const Particles& p = sim.particles();
 
   RunProgress progress_state;
-  std::ofstream series;
+  std::ofstream series, pressure;
   PvdIndex pvd(out / "particles.pvd");
   if (options.resume)
-    resumeOutput(sim, out, fingerprint, progress_state, series, pvd);
+    resumeOutput(sim, out, fingerprint, progress_state, series, pressure, pvd);
   else
-    startOutput(p, out, progress_state, series);
-  if (!series) throw std::runtime_error(fmt::format("{}: cannot write series.csv", out.string()));
+    startOutput(sim, out, progress_state, series, pressure);
+  if (!series) throw std::runtime_error(fmt::format("{}: cannot write {}", out.string(), contract::kSeriesFile));
+  const bool sensors = !scene.probes.pressure.empty();
+  if (sensors && !pressure)
+    throw std::runtime_error(fmt::format("{}: cannot write {}", out.string(), contract::kPressureFile));
 
   SeriesAccumulator& acc = progress_state.accumulator;
   auto writeRow = [&] {
@@ -165,6 +206,11 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
     series.flush();
     progress_state.series_bytes += row.size();
     acc = {};
+    if (!sensors) return;
+    const std::string pressure_row = pressureRow(sim);
+    pressure << pressure_row;
+    pressure.flush();
+    progress_state.pressure_bytes += pressure_row.size();
   };
   auto writeSnapshot = [&](const Particles& particles, double time) {
     const std::string name = fmt::format("snapshots/particles_{:05d}.vtu", progress_state.snapshot_index++);

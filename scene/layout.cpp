@@ -118,7 +118,18 @@ std::vector<TableDeclaration> makeLayout() {
        {S::polyline("bed", "a polyline [[x, y], ...] along the bed, at least 2 points in m (front_x)", 2),
         S::number("height_x", "the x of the wall at which the residual column height is measured", "m")
             .range(-1e3, 1e3)
-            .optionalKey()}},
+            .optionalKey(),
+        S::number("pressure_band", "the particle pressure sensor's band in front of its face, in l0")
+            .range(0.5, 10.0)
+            .byDefault(2.0)}},
+      {"probes.pressure",
+       parser,
+       "one [[probes.pressure]] table per wall pressure sensor (compare/pressure_sensors.hpp)",
+       {S::text("name", "the sensor's name: letters, digits and _"),
+        S::point("from", "[x, y] in m, one end of the sensor's face, on a wall"),
+        S::point("to", "[x, y] in m, the other end, on the same wall segment"),
+        S::text("reference", "a path to the experiment's table T, P (relative to the scene file)").optionalKey("none")},
+       true},
       {"probes.reservoir",
        parser,
        "the region whose fluid volume is the overflow",
@@ -135,6 +146,20 @@ std::vector<TableDeclaration> makeLayout() {
        "how the codes are compared",
        {S::point("front_window", "a time range [t0, t1] in s with 0 <= t0 < t1 for the front_x comparison", "s")
             .optionalKey("the whole run")}},
+      {"comparison.pressure",
+       parser,
+       "how wall pressures are compared, in T = t sqrt(g/H) and P = p / (rho g H)",
+       {S::number("height", "the scale H", "m").range(0.0, 1e3).above(0.0),
+        S::number("filter_width", "the low-pass filter's Gaussian standard deviation, in T")
+            .range(0.0, 10.0)
+            .above(0.0)
+            .byDefault(0.05),
+        S::number("impact_level", "the filtered P that marks the first impact")
+            .range(0.0, 10.0)
+            .above(0.0)
+            .byDefault(0.1),
+        S::point("plateau", "a window [T0, T1] of the quasi-steady mean", "").byDefault(Vec2{3.0, 5.5}),
+        S::point("window", "a window [T0, T1] of the RMS differences and the noise", "").byDefault(Vec2{2.0, 7.0})}},
       {"tolerances", parser, "pass/fail tolerances of the comparator's metrics",
        [] {
          std::vector<SettingSpec> keys;

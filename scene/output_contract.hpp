@@ -10,6 +10,9 @@ namespace mpsv::contract {
 
 inline constexpr const char* kSeriesFile = "series.csv";  // one row per time.output
 inline constexpr const char* kRunFile = "run.json";       // what ran, its cost and its status
+// The wall pressure sensors (scenes with [[probes.pressure]]): one row per time.output, the time, then each
+// sensor's gauge pressure [Pa] in the scene's order, the column named after the sensor.
+inline constexpr const char* kPressureFile = "pressure.csv";
 
 // The first columns of series.csv, in this order, in both codes' files: the time and the measured quantities of
 // compare/definitions.hpp. Each code appends its own diagnostics after them.

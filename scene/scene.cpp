@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -381,6 +382,52 @@ void readTime(TableReader& root, Scene& s) {
   r.finish();
 }
 
+// A sensor's face lies on one wall segment: both ends within 1e-6 of the segment's length of it.
+bool onOneWallSegment(const Scene& s, Vec2 a, Vec2 b) {
+  for (const Wall& w : s.walls)
+    for (std::size_t i = 0; i + 1 < w.points.size(); ++i) {
+      const Vec2 p = w.points[i], q = w.points[i + 1];
+      const double dx = q.x - p.x, dy = q.y - p.y, len = std::hypot(dx, dy);
+      auto near = [&](Vec2 c) {
+        const double along = ((c.x - p.x) * dx + (c.y - p.y) * dy) / len;
+        const double across = std::abs((c.x - p.x) * dy - (c.y - p.y) * dx) / len;
+        return across <= 1e-6 * len && along >= -1e-6 * len && along <= len * (1.0 + 1e-6);
+      };
+      if (near(a) && near(b)) return true;
+    }
+  return false;
+}
+
+void readPressureSensors(TableReader& probes, Scene& s) {
+  if (!probes.has("pressure")) return;
+  const auto base = s.file.has_parent_path() ? s.file.parent_path() : std::filesystem::path(".");
+  std::set<std::string> names;
+  for (auto& r : probes.tables("pressure")) {
+    const SettingValues v = r.read(layout("probes.pressure"));
+    PressureSensor sensor;
+    sensor.name = v.text("name");
+    const bool word = !sensor.name.empty() && std::all_of(sensor.name.begin(), sensor.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    });
+    if (!word) r.fail("name", "a name of letters, digits and _ (a column of pressure.csv)", r.find("name"));
+    if (!names.insert(sensor.name).second) r.fail("name", "a name no other sensor has", r.find("name"));
+    sensor.from = v.point("from");
+    sensor.to = v.point("to");
+    if (std::hypot(sensor.to.x - sensor.from.x, sensor.to.y - sensor.from.y) <= 0.0)
+      r.fail("to", "a point other than 'from' (the sensor's face has a length)", r.find("to"));
+    if (!onOneWallSegment(s, sensor.from, sensor.to))
+      r.fail("from", "a face [from, to] that lies on one segment of one of the scene's walls", r.find("from"));
+    if (v.has("reference")) {
+      sensor.reference_csv = base / v.text("reference");
+      if (!std::filesystem::exists(sensor.reference_csv))
+        r.fail("reference", fmt::format("an existing file (not found: {})", sensor.reference_csv.string()),
+               r.find("reference"));
+    }
+    r.finish();
+    s.probes.pressure.push_back(std::move(sensor));
+  }
+}
+
 void readProbes(TableReader& root, Scene& s) {
   auto r = root.table("probes");
   const SettingValues v = r.read(layout("probes"));
@@ -393,6 +440,8 @@ void readProbes(TableReader& root, Scene& s) {
     auto rr = r.table("reservoir");
     s.probes.reservoir = readBox(rr, "probes.reservoir");
   }
+  s.probes.pressure_band = v.number("pressure_band");
+  readPressureSensors(r, s);
   r.finish();
 }
 
@@ -424,6 +473,21 @@ void readComparison(TableReader& root, Scene& s) {
     if (w.x < 0.0 || w.y <= w.x)
       r.fail("front_window", "a time range [t0, t1] in s with 0 <= t0 < t1", r.find("front_window"));
     s.comparison.front_window = std::pair{w.x, w.y};
+  }
+  if (r.has("pressure")) {
+    auto rp = r.table("pressure");
+    const SettingValues p = rp.read(layout("comparison.pressure"));
+    PressureComparison c;
+    c.height = p.number("height");
+    c.filter_width = p.number("filter_width");
+    c.impact_level = p.number("impact_level");
+    for (const char* key : {"plateau", "window"}) {
+      const Vec2 w = p.point(key);
+      if (w.x < 0.0 || w.y <= w.x) rp.fail(key, "a window [T0, T1] with 0 <= T0 < T1", rp.find(key));
+      (std::string(key) == "plateau" ? c.plateau : c.window) = std::pair{w.x, w.y};
+    }
+    rp.finish();
+    s.comparison.pressure = c;
   }
   r.finish();
 }
@@ -477,14 +541,19 @@ double estimatedParticles(const Scene& s) {
 
 const std::vector<std::string>& knownToleranceKeys() {
   static const std::vector<std::string> keys = {
-      "front_arrival_mean",       // mean |T_sim - T_exp| over the reached marks, per code
-      "front_arrival_rms",        // RMS of the same
-      "front_rms_relative",       // RMS relative difference of front_x between codes
-      "front_max_relative",       // max relative difference of front_x between codes
-      "overflow_final_relative",  // relative difference of the final overflow volume between codes
-      "overflow_rms_relative",    // RMS difference of the overflow history, relative to its final value
-      "volume_balance",           // |V(t) - V(0)| / V(0), per code
-      "reservoir_mixed_share",    // share of the reservoir's water in cells with 0.1 < alpha < 0.9, per interFoam run
+      "front_arrival_mean",         // mean |T_sim - T_exp| over the reached marks, per code
+      "front_arrival_rms",          // RMS of the same
+      "front_rms_relative",         // RMS relative difference of front_x between codes
+      "front_max_relative",         // max relative difference of front_x between codes
+      "overflow_final_relative",    // relative difference of the final overflow volume between codes
+      "overflow_rms_relative",      // RMS difference of the overflow history, relative to its final value
+      "volume_balance",             // |V(t) - V(0)| / V(0), per code
+      "reservoir_mixed_share",      // share of the reservoir's water in cells with 0.1 < alpha < 0.9, per interFoam run
+      "pressure_impact_time",       // |T_code - T_exp| of the first impact, per sensor and code
+      "pressure_plateau_relative",  // |mean P_code - mean P_exp| / mean P_exp over the plateau window
+      "pressure_rms",               // RMS of filtered P_code - filtered P_exp over the window, per sensor and code
+      "pressure_noise",             // RMS of raw P - filtered P over the window, per sensor and code
+      "pressure_rms_between",       // RMS of filtered P_mps - filtered P_interFoam over the window, per sensor
   };
   return keys;
 }

@@ -95,10 +95,20 @@ struct TimeControl {
 };
 
 // Where the comparator measures (docs/architecture.md, output contract).
+// A wall pressure sensor: a segment of a wall, the sensor's face (compare/pressure_sensors.hpp defines what each
+// code reads there).
+struct PressureSensor {
+  std::string name;
+  Vec2 from, to;
+  std::filesystem::path reference_csv;  // the experiment's T, P table; empty: none
+};
+
 struct Probes {
   std::vector<Vec2> bed;           // polyline along the bed for front_x
   std::optional<double> height_x;  // the wall at which the residual column height is measured
   std::optional<Box> reservoir;    // region whose fluid volume is the overflow
+  std::vector<PressureSensor> pressure;
+  double pressure_band = 2.0;  // in l0: the particle sensor's band in front of the face
 };
 
 // Experimental reference (dam break): Martin & Moyce tables, made dimensionless with length.
@@ -110,8 +120,18 @@ struct Reference {
 };
 
 // How the comparator compares the two codes.
+// How wall pressures are compared, in T = t sqrt(g/H) and P = p / (rho g H).
+struct PressureComparison {
+  double height = 0.0;                          // H [m]
+  double filter_width = 0.05;                   // the low-pass filter's Gaussian standard deviation, in T
+  double impact_level = 0.1;                    // the first impact is the first time the filtered P reaches this
+  std::pair<double, double> plateau{3.0, 5.5};  // T window of the quasi-steady mean
+  std::pair<double, double> window{2.0, 7.0};   // T window of the RMS differences and the noise
+};
+
 struct Comparison {
   std::optional<std::pair<double, double>> front_window;  // time range [s] of the front_x comparison
+  std::optional<PressureComparison> pressure;
 };
 
 struct Scene {

@@ -11,10 +11,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "../scene/scene_test_util.hpp"
 #include "compare/definitions.hpp"
 #include "mps/simulation.hpp"
+#include "scene/output_contract.hpp"
 
 using namespace mpsv;
 
@@ -58,4 +61,41 @@ TEST(HydrostaticMps, PressureAtTheBottomIsRhoGHAndParticlesStayPut) {
   EXPECT_LT(drift, 0.1 * l0);
   EXPECT_EQ(p.size(), n);  // nothing lost
   EXPECT_EQ(sim.totals().wall_crossings, 0);
+}
+
+// Wall pressure sensors on the still water (compare/pressure_sensors.hpp): a sensor whose face is centred at depth
+// d on the right wall reads rho g d (time-averaged over the last 0.2 s), one above the water reads 0.
+TEST(HydrostaticMps, WallSensorsReadRhoGTheirDepth) {
+  Scene scene = loadScene(test::sceneFile("hydrostatic_tank.toml"));
+  const double level = scene.pools.at(0).level, rho = scene.water.density, g = -scene.gravity.y;
+  const double wall_x = 0.2;
+  scene.probes.pressure = {{"mid", {wall_x, 0.04}, {wall_x, 0.06}, {}},
+                           {"low", {wall_x, 0.0}, {wall_x, 0.02}, {}},
+                           {"dry", {wall_x, 0.15}, {wall_x, 0.19}, {}}};
+  const auto out = std::filesystem::path(MPSV_TEST_OUTPUT) / "mps" / "hydrostatic_sensors";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  mps::runMps(scene, out, {.progress = false});
+
+  std::ifstream in(out / contract::kPressureFile);
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "t,mid,low,dry");
+  double sum[3] = {0, 0, 0};
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double t = 0, v[3] = {0, 0, 0};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &v[0], &v[1], &v[2]), 4) << line;
+    if (t < scene.time.end - 0.2 - 1e-9) continue;
+    for (int k = 0; k < 3; ++k) sum[k] += v[k];
+    ++rows;
+  }
+  ASSERT_GT(rows, 0);
+  const double mid = sum[0] / rows, low = sum[1] / rows, dry = sum[2] / rows;
+  const double mid_expected = rho * g * (level - 0.05), low_expected = rho * g * (level - 0.01);
+  std::printf("hydrostatic sensors: mid %.1f Pa (rho g d = %.1f), low %.1f Pa (%.1f), dry %.3g Pa\n", mid, mid_expected,
+              low, low_expected, dry);
+  EXPECT_NEAR(mid, mid_expected, 0.02 * mid_expected);
+  EXPECT_NEAR(low, low_expected, 0.02 * low_expected);
+  EXPECT_EQ(dry, 0.0);
 }
