@@ -10,6 +10,7 @@
 #include "app/common.hpp"
 #include "foam_cases/balance.hpp"
 #include "foam_cases/case_writer.hpp"
+#include "foam_cases/pressure_series.hpp"
 #include "foam_cases/runner.hpp"
 #include "foam_cases/series.hpp"
 #include "scene/output_contract.hpp"
@@ -112,7 +113,8 @@ int runFoam(const FoamOptions& o) {
   const foam::MeshPlan planned = foam::planMesh(scene);  // scene errors before anything is written
   const int np = std::max(1, o.processes);
   if (!o.case_only)
-    foam::checkOpenFoam(np, planned.needsSubset(), scene.probes.reservoir.has_value(), scene.foam.solver);
+    foam::checkOpenFoam(np, planned.needsSubset(), scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(),
+                        scene.foam.solver);
 
   const fs::path dir = o.out;
   claimOutputDirectory(dir, o.force);
@@ -173,6 +175,8 @@ int runFoam(const FoamOptions& o) {
   run["volume_balance_final"] = std::abs(rows.back().m.fluid_volume - v0) / v0;
   run["logs"] = result.stages;
   run["crosscheck"] = crossCheck(dir, rows, g.depth, scene.probes.reservoir.has_value());
+  // Wall pressure sensors: pressure.csv beside series.csv, and its cross-check against the function objects.
+  if (!scene.probes.pressure.empty()) run["crosscheck"]["wall_pressure"] = foam::writePressureSeries(dir, scene);
   // Every step, from the function objects: alpha in [0, 1], and the water in the mesh plus what left over the top.
   const auto bounds = foam::readAlphaBounds(dir);
   const auto water = foam::readWaterBalance(dir, v0, g.depth);

@@ -112,4 +112,34 @@ std::vector<double> CaseReader::speed(double time, const std::string& field) con
   return out;
 }
 
+CaseReader::BoundaryFaces CaseReader::boundaryFaces(const PatchFilter& select) const {
+  BoundaryFaces out;
+  for (const Part& part : parts_) {
+    const double depth = part.mesh.depth();
+    for (const Patch& patch : part.mesh.patches) {
+      if (!select(patch)) continue;
+      for (int f = patch.start; f < patch.start + patch.size; ++f) {
+        const Vec3 c = part.mesh.face_centres[f], a = part.mesh.face_areas[f];
+        out.centre.push_back({c.x, c.y});
+        out.length.push_back(std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z) / depth);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<double> CaseReader::boundaryScalar(double time, const std::string& field, const PatchFilter& select) const {
+  std::vector<double> out;
+  for (const Part& part : parts_) {
+    const TimeDir* t = timeDir(part, time);
+    if (!t || !fs::exists(t->path / field)) return {};
+    for (const Patch& patch : part.mesh.patches) {
+      if (!select(patch)) continue;
+      const auto v = readPatchScalarField(t->path / field, patch.name, patch.size);
+      out.insert(out.end(), v.begin(), v.end());
+    }
+  }
+  return out;
+}
+
 }  // namespace mpsv::compare::foam

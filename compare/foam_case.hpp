@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "compare/definitions.hpp"
@@ -29,6 +31,18 @@ class CaseReader {
   std::vector<double> scalar(double time, const std::string& field) const;
   // Same for a vector field's magnitude (e.g. "U"); empty when a part lacks the file.
   std::vector<double> speed(double time, const std::string& field = "U") const;
+
+  // The boundary faces of the patches that `select` takes (e.g. every patch of type wall), in every part, in the
+  // parts' order: centres and lengths per unit width (|face area| / mesh depth).
+  using PatchFilter = std::function<bool(const Patch&)>;
+  struct BoundaryFaces {
+    std::vector<Vec2> centre;
+    std::vector<double> length;
+  };
+  BoundaryFaces boundaryFaces(const PatchFilter& select) const;
+  // A scalar field's values on the same faces, in the same order, at one of times(); empty when a part lacks the
+  // file at that time.
+  std::vector<double> boundaryScalar(double time, const std::string& field, const PatchFilter& select) const;
 
  private:
   struct Part {

@@ -429,6 +429,53 @@ std::vector<T> readInternal(const fs::path& file, int cells, const char* list_ty
   return out;
 }
 
+// Positions the lexer inside the dictionary of `patch` in boundaryField (after its '{'); false when the patch is
+// not there.
+bool seekPatch(Lexer& lx, const std::string& patch) {
+  header(lx);
+  while (!lx.atEnd()) {
+    const std::string key = lx.token();
+    if (key != "boundaryField") {
+      lx.skipValue();
+      continue;
+    }
+    lx.expect('{');
+    while (lx.peek() != '}') {
+      if (unquote(lx.token()) == patch) {
+        lx.expect('{');
+        return true;
+      }
+      lx.skipValue();
+    }
+    return false;
+  }
+  lx.fail("a boundaryField entry");
+}
+
+// The `value` entry of the patch dictionary the lexer is in; nullopt when the dictionary ends without one.
+std::optional<std::vector<double>> patchValue(Lexer& lx, int faces) {
+  while (lx.peek() != '}') {
+    if (lx.token() != "value") {
+      lx.skipValue();
+      continue;
+    }
+    const std::string kind = lx.token();
+    std::vector<double> out;
+    if (kind == "uniform") {
+      out.assign(static_cast<std::size_t>(faces), lx.number());
+    } else if (kind == "nonuniform") {
+      const std::string type = lx.token();
+      if (type != "List<scalar>") lx.fail(fmt::format("List<scalar> after nonuniform, got {}", type));
+      out = readList<double>(lx);
+    } else {
+      lx.fail(fmt::format("uniform or nonuniform after value, got {}", kind));
+    }
+    lx.expect(';');
+    return out;
+  }
+  return std::nullopt;
+}
+
 std::optional<double> timeName(const std::string& name) {
   double v = 0.0;
   auto [ptr, ec] = std::from_chars(name.data(), name.data() + name.size(), v);
@@ -475,6 +522,30 @@ std::vector<double> readScalarField(const fs::path& file, int cells) {
 
 std::vector<Vec3> readVectorField(const fs::path& file, int cells) {
   return readInternal<Vec3>(file, cells, "List<vector>");
+}
+
+std::vector<double> readPatchScalarField(const fs::path& file, const std::string& patch, int faces) {
+  const std::string text = slurp(file);
+  Lexer lx(text, file);
+  bool found = false;
+  std::optional<std::vector<double>> values;
+  try {
+    found = seekPatch(lx, patch);
+    if (found) values = patchValue(lx, faces);
+  } catch (const FoamReadError& e) {
+    throw FoamReadError(fmt::format("{} (reading patch '{}')", e.what(), patch));
+  }
+  if (!found) throw FoamReadError(fmt::format("{}: no patch '{}' in boundaryField", file.string(), patch));
+  if (!values) {
+    if (faces == 0) return {};
+    throw FoamReadError(fmt::format(
+        "{}: patch '{}' has no value entry; expected 'value uniform X;' or 'value nonuniform List<scalar> N(...);'",
+        file.string(), patch));
+  }
+  if (static_cast<int>(values->size()) != faces)
+    throw FoamReadError(fmt::format("{}: patch '{}' has {} values, the mesh has {} faces in it", file.string(), patch,
+                                    values->size(), faces));
+  return *values;
 }
 
 std::map<std::string, std::string> readHeader(const fs::path& file) {

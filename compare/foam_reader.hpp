@@ -1,5 +1,5 @@
-// A small reader for OpenFOAM's ASCII files: polyMesh (points, faces, owner, neighbour, boundary, cellZones)
-// and the internal field of volScalarField / volVectorField files.
+// A small reader for OpenFOAM's ASCII files: polyMesh (points, faces, owner, neighbour, boundary, cellZones),
+// the internal field of volScalarField / volVectorField files and one patch's values of a volScalarField.
 //
 // Written for the cases that foam_cases/ generates (writeFormat ascii). The list parser takes every form
 // OpenFOAM writes in ASCII: `N ( ... )`, the short `N(...)` and the uniform `N{v}`; binary files are refused
@@ -58,6 +58,11 @@ PolyMesh readPolyMesh(const std::filesystem::path& dir);
 // The internal field of a volScalarField / volVectorField file, expanded to `cells` values.
 std::vector<double> readScalarField(const std::filesystem::path& file, int cells);
 std::vector<Vec3> readVectorField(const std::filesystem::path& file, int cells);
+
+// The values of one patch of a volScalarField file: the `value` entry of boundaryField/<patch>, `uniform X` or
+// `nonuniform List<scalar>` in every list form, expanded to `faces` values. A patch without faces may have no value.
+// Throws FoamReadError naming the file and the patch when the patch, its value or the right count is missing.
+std::vector<double> readPatchScalarField(const std::filesystem::path& file, const std::string& patch, int faces);
 
 // The FoamFile header entries (class, format, object, ...).
 std::map<std::string, std::string> readHeader(const std::filesystem::path& file);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "compare/pressure_sensors.hpp"
 #include "foam_cases/templates.hpp"
 
 namespace mpsv::foam {
@@ -69,20 +70,26 @@ std::vector<Vec2> closedLoop(const Wall& wall, double top) {
   return loop;
 }
 
-// The function objects of the cross-check (OpenFOAM's own measures, independent of compare/).
-std::string functionObjects(const Scene& s, double depth) {
-  const std::string every = num(s.time.output_interval);
-  std::string f =
-      fmt::format(R"(    // alpha.water and U at every output time: series.csv is computed from these fields.
+// The fields written at every output time: alpha.water and U for series.csv, p for pressure.csv when the scene
+// has wall pressure sensors.
+std::string seriesFieldsObject(const Scene& s) {
+  const bool sensors = !s.probes.pressure.empty();
+  return fmt::format(R"(    // {1} at every output time: series.csv is computed from {2}.
     seriesFields
     {{
         type            writeObjects;
         libs            ("libutilityFunctionObjects.so");
-        objects         (alpha.water U);
+        objects         (alpha.water U{3});
         writeControl    adjustableRunTime;
         writeInterval   {0};
     }}
+)",
+                     num(s.time.output_interval), sensors ? "alpha.water, U and p" : "alpha.water and U",
+                     sensors ? "alpha.water and U, pressure.csv from p" : "these fields", sensors ? " p" : "");
+}
 
+std::string bedExtentsObject(const Scene& s) {
+  return fmt::format(R"(
     // Extent of alpha.water >= 0.5 on the wall faces (zeroGradient: the values of the cells along the walls).
     // Its x max is the front while the water touches no wall further right.
     bedExtents
@@ -96,8 +103,14 @@ std::string functionObjects(const Scene& s, double depth) {
         writeControl    adjustableRunTime;
         writeInterval   {0};
     }}
+)",
+                     num(s.time.output_interval), kWallPatch);
+}
 
-    // Water volume of the whole domain [m3 for a depth of {2} m] at every time step: the volume balance
+// The every-step measures of the volume balance and the boundedness (foam_cases/balance.hpp).
+std::string balanceObjects(double depth) {
+  return fmt::format(R"(
+    // Water volume of the whole domain [m3 for a depth of {0} m] at every time step: the volume balance
     // (foam_cases/balance.hpp), and the cross-check of series.csv at the output times.
     waterVolume
     {{
@@ -118,10 +131,10 @@ std::string functionObjects(const Scene& s, double depth) {
     {{
         type            surfaceFieldValue;
         libs            ("libfieldFunctionObjects.so");
-        fields          ({4});
+        fields          ({2});
         operation       sum;
         regionType      patch;
-        name            {3};
+        name            {1};
         writeFields     false;
         log             false;
         writeControl    timeStep;
@@ -141,9 +154,11 @@ std::string functionObjects(const Scene& s, double depth) {
         writeInterval   1;
     }}
 )",
-                  every, kWallPatch, num(depth), kTopPatch, kAlphaFlux);
-  if (s.probes.reservoir)
-    f += fmt::format(R"(
+                     num(depth), kTopPatch, kAlphaFlux);
+}
+
+std::string reservoirObject(const Scene& s) {
+  return fmt::format(R"(
     // Water volume in the reservoir cell zone (cells whose centre lies in probes.reservoir): the overflow.
     reservoirVolume
     {{
@@ -159,8 +174,88 @@ std::string functionObjects(const Scene& s, double depth) {
         writeInterval   {0};
     }}
 )",
-                     every, kReservoirZone);
+                     num(s.time.output_interval), kReservoirZone);
+}
+
+// The area mean of p at every output time over the atmosphere patch (the gauge reference) and over each
+// sensor's face zone: OpenFOAM's own reading of the sensors, against pressure.csv (foam_cases/pressure_series.hpp).
+std::string pressureObjects(const Scene& s) {
+  const std::string every = num(s.time.output_interval);
+  auto areaAverage = [&](const std::string& name, const char* region, const std::string& on) {
+    return fmt::format(R"(    {0}
+    {{
+        type            surfaceFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (p);
+        operation       areaAverage;
+        regionType      {1};
+        name            {2};
+        writeFields     false;
+        log             false;
+        writeControl    adjustableRunTime;
+        writeInterval   {3};
+    }}
+)",
+                       name, region, on, every);
+  };
+  std::string f = "\n    // The gauge reference of the wall pressure sensors: the area mean of p over the open top.\n" +
+                  areaAverage(kAtmospherePressure, "patch", kTopPatch);
+  for (const PressureSensor& sensor : s.probes.pressure)
+    f += fmt::format("\n    // Sensor {}: the area mean of p over the wall faces it covers.\n", sensor.name) +
+         areaAverage(sensorObject(sensor), "faceZone", sensorZone(sensor));
   return f;
+}
+
+// The function objects of the cross-check (OpenFOAM's own measures, independent of compare/).
+std::string functionObjects(const Scene& s, double depth) {
+  std::string f = seriesFieldsObject(s) + bedExtentsObject(s) + balanceObjects(depth);
+  if (s.probes.reservoir) f += reservoirObject(s);
+  if (!s.probes.pressure.empty()) f += pressureObjects(s);
+  return f;
+}
+
+// A boundary face of the walls patch, from the plan: between a fluid cell and a removed cell or the block's sides
+// and bottom (the block's top is the atmosphere).
+struct PlanFace {
+  Vec2 centre;
+  double length = 0.0;
+};
+
+std::vector<PlanFace> wallFaces(const MeshPlan& plan) {
+  const Grid& g = plan.grid;
+  auto solid = [&](int i, int j) { return i < 0 || i >= g.nx || j < 0 || !plan.fluid[i + g.nx * j]; };
+  std::vector<PlanFace> faces;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      if (solid(i, j)) continue;
+      const Vec2 c = g.centre(i, j);
+      if (solid(i - 1, j)) faces.push_back({{c.x - 0.5 * g.dx, c.y}, g.dy});
+      if (solid(i + 1, j)) faces.push_back({{c.x + 0.5 * g.dx, c.y}, g.dy});
+      if (solid(i, j - 1)) faces.push_back({{c.x, c.y - 0.5 * g.dy}, g.dx});
+      if (j + 1 < g.ny && solid(i, j + 1)) faces.push_back({{c.x, c.y + 0.5 * g.dy}, g.dx});
+    }
+  return faces;
+}
+
+// The wall faces a sensor covers, as cellSensorPressure counts them.
+std::vector<PlanFace> sensorFaces(const PressureSensor& sensor, const std::vector<PlanFace>& walls) {
+  std::vector<PlanFace> out;
+  for (const PlanFace& f : walls)
+    if (compare::coveredLength(sensor, f.centre, f.length) > 0.0) out.push_back(f);
+  return out;
+}
+
+// Every sensor covers at least one wall face of the mesh: an empty face zone has no reading.
+void checkSensorsOnMesh(const Scene& s, const MeshPlan& plan) {
+  if (s.probes.pressure.empty()) return;
+  const auto walls = wallFaces(plan);
+  for (const PressureSensor& sensor : s.probes.pressure)
+    if (sensorFaces(sensor, walls).empty())
+      throw SceneError(fmt::format(
+          "{}: key 'probes.pressure' (sensor '{}', from ({}, {}) to ({}, {})): expected a face that covers at least "
+          "one wall face of the interFoam mesh (cells of {} x {} m over x in [{}, {}], y in [{}, {}])",
+          s.file.string(), sensor.name, sensor.from.x, sensor.from.y, sensor.to.x, sensor.to.y, plan.grid.dx,
+          plan.grid.dy, plan.grid.x0, plan.grid.x1(), plan.grid.y0, plan.grid.y1()));
 }
 
 // MULES limiter iterations for an interface Courant number: the larger max_alpha_co, the more iterations it takes
@@ -176,6 +271,55 @@ std::string alphaControls(const FoamNumerics& f) {
 }
 
 std::string point3(double x, double y, double z) { return fmt::format("({} {} {})", num(x), num(y), num(z)); }
+
+// system/topoSetDict.sensors: each sensor's wall faces (as cellSensorPressure counts them) as a face zone, for its
+// surfaceFieldValue. A box of half a cell around each face centre picks the face: the nearest other face centres
+// lie half a cell away. The subset keeps faces of the walls patch only.
+void writeSensorZones(const Scene& s, const MeshPlan& plan, const fs::path& dir) {
+  if (s.probes.pressure.empty()) return;
+  const Grid& g = plan.grid;
+  const auto walls = wallFaces(plan);
+  std::string actions;
+  for (const PressureSensor& sensor : s.probes.pressure) {
+    const auto faces = sensorFaces(sensor, walls);
+    std::string boxes;
+    for (const PlanFace& f : faces)
+      boxes +=
+          fmt::format("            {} {}\n", point3(f.centre.x - 0.25 * g.dx, f.centre.y - 0.25 * g.dy, 0.25 * g.depth),
+                      point3(f.centre.x + 0.25 * g.dx, f.centre.y + 0.25 * g.dy, 0.75 * g.depth));
+    actions += fmt::format(R"(    // Sensor {0}: from ({1} {2}) to ({3} {4}), {5} wall faces.
+    {{
+        name    {6};
+        type    faceSet;
+        action  new;
+        source  boxToFace;
+        boxes
+        (
+{7}        );
+    }}
+    {{
+        name    {6};
+        type    faceSet;
+        action  subset;
+        source  patchToFace;
+        patch   {8};
+    }}
+    {{
+        name    {6};
+        type    faceZoneSet;
+        action  new;
+        source  setToFaceZone;
+        faceSet {6};
+    }}
+)",
+                           sensor.name, num(sensor.from.x), num(sensor.from.y), num(sensor.to.x), num(sensor.to.y),
+                           faces.size(), sensorZone(sensor), boxes, kWallPatch);
+  }
+  writeDict(dir, "system", "topoSetDict.sensors", "dictionary",
+            "// The wall faces of each pressure sensor (probes.pressure) as a face zone for the surfaceFieldValue\n"
+            "// cross-check of pressure.csv.\nactions\n(\n" +
+                actions + ");\n");
+}
 
 }  // namespace
 
@@ -262,6 +406,7 @@ MeshPlan planMesh(const Scene& s) {
   }
   std::sort(plan.solid.begin(), plan.solid.end(),
             [](const CellRect& a, const CellRect& b) { return std::tie(a.i0, a.j0) < std::tie(b.i0, b.j0); });
+  checkSensorsOnMesh(s, plan);
   return plan;
 }
 
@@ -356,6 +501,7 @@ actions
 )",
                           kReservoirZone, point3(r.min.x, r.min.y, z_lo), point3(r.max.x, r.max.y, z_hi)));
   }
+  writeSensorZones(s, plan, dir);
 
   // The initial water: the column and the pools, by cell centre. Only fluid cells exist after subsetMesh, so a
   // pool box reaching below the mesh fills everything on the fluid side up to its level.

@@ -44,15 +44,17 @@ struct MeshPlan {
 // of the direction of travel, i.e. inside a counter-clockwise loop and outside a clockwise one.
 bool onFluidSide(const std::vector<Wall>& walls, double top, Vec2 p);
 
-// The mesh for a scene. Throws SceneError when the scene cannot be meshed (naming file, key, expectation).
+// The mesh for a scene. Throws SceneError when the scene cannot be meshed or a pressure sensor covers no wall face
+// of the mesh (naming file, key, expectation).
 MeshPlan planMesh(const Scene& scene);
 
 struct CaseOptions {
   int processes = 1;  // decomposeParDict's numberOfSubdomains
 };
 
-// Writes the case into `dir` (which must exist): 0/, constant/, system/ with blockMeshDict, topoSetDicts,
-// setFieldsDict, controlDict (with the cross-check function objects), fvSchemes, fvSolution, decomposeParDict.
+// Writes the case into `dir` (which must exist): 0/, constant/, system/ with blockMeshDict, topoSetDicts (staircase,
+// reservoir zone, pressure sensor zones), setFieldsDict, controlDict (with the cross-check function objects),
+// fvSchemes, fvSolution, decomposeParDict.
 MeshPlan writeCase(const Scene& scene, const std::filesystem::path& dir, const CaseOptions& options = {});
 
 // Names the generator gives things, shared with the runner and the series extraction.
@@ -63,5 +65,10 @@ inline constexpr const char* kReservoirZone = "reservoir";
 inline constexpr const char* kFluidSet = "fluid";
 // interFoam's flux of alpha.water through the faces (the one MULES advanced alpha with).
 inline constexpr const char* kAlphaFlux = "alphaPhi0.water";
+// The wall pressure sensors: each sensor's face zone (system/topoSetDict.sensors) and the surfaceFieldValue of
+// the area mean of p on it; the same of p on the atmosphere patch, the gauge reference.
+inline std::string sensorZone(const PressureSensor& s) { return "sensor_" + s.name; }
+inline std::string sensorObject(const PressureSensor& s) { return "pressure_" + s.name; }
+inline constexpr const char* kAtmospherePressure = "atmospherePressure";
 
 }  // namespace mpsv::foam

@@ -224,15 +224,11 @@ void checkOpenFoam(int processes, bool needs_subset, bool needs_zones, const std
                                    e, e == "mpirun" ? ", and an MPI runtime for --np > 1" : ""));
 }
 
-RunResult runCase(const fs::path& dir, const Scene& scene, const MeshPlan& plan, const RunOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const int np = std::max(1, options.processes);
-  const std::string& app = scene.foam.solver;  // interFoam or interIsoFoam, both read the same case
-  checkOpenFoam(np, plan.needsSubset(), scene.probes.reservoir.has_value(), app);
-  RunResult result;
-  const SignalForward forward;
-  g_interrupted = 0;
+namespace {
 
+// The stages before the solver: the mesh, its staircase, the zones of the function objects, the initial water
+// and the decomposition.
+std::vector<Stage> preStages(const Scene& scene, const MeshPlan& plan, int np) {
   std::vector<Stage> pre = {{"blockMesh", {"blockMesh"}, "log.blockMesh"}};
   if (plan.needsSubset()) {
     pre.push_back({"topoSet (staircase cells)", {"topoSet", "-dict", "system/topoSetDict.solid"}, "log.topoSet.solid"});
@@ -240,113 +236,170 @@ RunResult runCase(const fs::path& dir, const Scene& scene, const MeshPlan& plan,
   }
   if (scene.probes.reservoir)
     pre.push_back({"topoSet (reservoir zone)", {"topoSet", "-dict", "system/topoSetDict.zones"}, "log.topoSet.zones"});
+  if (!scene.probes.pressure.empty())
+    pre.push_back(
+        {"topoSet (pressure sensor zones)", {"topoSet", "-dict", "system/topoSetDict.sensors"}, "log.topoSet.sensors"});
   pre.push_back({"setFields", {"setFields"}, "log.setFields"});
   if (np > 1) pre.push_back({"decomposePar", {"decomposePar", "-force"}, "log.decomposePar"});
+  return pre;
+}
 
-  auto runUtility = [&](const Stage& st, double time_reached) {
-    const fs::path log = dir / st.log;
-    result.stages.push_back(st.log);
-    const pid_t pid = spawn(st.argv, dir, log);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    g_child = 0;
-    const std::string fatal = fatalText(log);
-    if (g_interrupted)
-      throw StageError(st.name, time_reached, log,
-                       fmt::format("{} interrupted by signal {} at simulated time {} s; see {}", st.name,
-                                   static_cast<int>(g_interrupted), time_reached, log.string()));
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fatal.empty()) {
-      throw StageError(st.name, time_reached, log,
-                       fmt::format("{} failed ({}) at simulated time {} s; see {}{}{}", st.name, describeStatus(status),
-                                   time_reached, log.string(), fatal.empty() ? "" : ": ", fatal));
-    }
-  };
-  for (const Stage& st : pre) runUtility(st, 0.0);
-
-  // The solver, watched through its log.
-  std::vector<std::string> argv = {app};
-  if (np > 1) {
-    argv = {"mpirun"};
-    if (geteuid() == 0) argv.push_back("--allow-run-as-root");
-    if (static_cast<unsigned>(np) > std::thread::hardware_concurrency()) argv.push_back("--oversubscribe");
-    argv.insert(argv.end(), {"-np", std::to_string(np), app, "-parallel"});
+// Runs one utility to its end; throws StageError when it fails or a signal interrupts it.
+void runUtility(const fs::path& dir, const Stage& st, double time_reached, RunResult& result) {
+  const fs::path log = dir / st.log;
+  result.stages.push_back(st.log);
+  const pid_t pid = spawn(st.argv, dir, log);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  const std::string solver = np > 1 ? fmt::format("{} (mpirun -np {})", app, np) : app;
-  const fs::path log = dir / ("log." + app);
-  result.stages.push_back("log." + app);
-  const double end = scene.time.end;
+  g_child = 0;
+  const std::string fatal = fatalText(log);
+  if (g_interrupted)
+    throw StageError(st.name, time_reached, log,
+                     fmt::format("{} interrupted by signal {} at simulated time {} s; see {}", st.name,
+                                 static_cast<int>(g_interrupted), time_reached, log.string()));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fatal.empty())
+    throw StageError(st.name, time_reached, log,
+                     fmt::format("{} failed ({}) at simulated time {} s; see {}{}{}", st.name, describeStatus(status),
+                                 time_reached, log.string(), fatal.empty() ? "" : ": ", fatal));
+}
+
+// The solver's command line: serial, or under mpirun on np processes.
+std::vector<std::string> solverArgv(const std::string& app, int np) {
+  if (np <= 1) return {app};
+  std::vector<std::string> argv = {"mpirun"};
+  if (geteuid() == 0) argv.push_back("--allow-run-as-root");
+  if (static_cast<unsigned>(np) > std::thread::hardware_concurrency()) argv.push_back("--oversubscribe");
+  argv.insert(argv.end(), {"-np", std::to_string(np), app, "-parallel"});
+  return argv;
+}
+
+// When the solver counts as diverged.
+struct DivergenceLimits {
+  double dt_collapse = 0.0;  // s: a time step below this is a collapse
+  double co_blowup = 0.0;    // a Courant number above this is a blow-up
+  double max_co = 0.0;       // foam.max_co, for the messages
+};
+
+DivergenceLimits divergenceLimits(const Scene& scene, const MeshPlan& plan) {
   const double g_mag = std::hypot(scene.gravity.x, scene.gravity.y);
   const Grid& g = plan.grid;
-  // A time step this small means the solver is collapsing: 1e-5 of the time a gravity wave takes to cross a cell.
-  const double dt_collapse = 1e-5 * std::min(g.dx, g.dy) / std::sqrt(std::max(g_mag, 1e-12) * (g.y1() - g.y0));
-  const double co_blowup = std::max(50.0, 100.0 * scene.foam.max_co);
+  DivergenceLimits d;
+  // 1e-5 of the time a gravity wave takes to cross a cell.
+  d.dt_collapse = 1e-5 * std::min(g.dx, g.dy) / std::sqrt(std::max(g_mag, 1e-12) * (g.y1() - g.y0));
+  d.co_blowup = std::max(50.0, 100.0 * scene.foam.max_co);
+  d.max_co = scene.foam.max_co;
+  return d;
+}
 
-  mpsv::Progress progress(solver, end);
-  const auto t_solver = std::chrono::steady_clock::now();
+// What the solver left: its log as parsed, its exit status and the divergence that stopped it (empty: none).
+struct SolverOutcome {
+  SolverLogState log;
+  int status = 0;
+  std::string diverged;
+};
+
+// Runs the solver, watching its log for progress and divergence (it is stopped on the first sign).
+SolverOutcome watchSolver(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log,
+                          const DivergenceLimits& limits, bool show_progress, mpsv::Progress& progress) {
   const pid_t pid = spawn(argv, dir, log);
   LogTail tail(log);
-  SolverLogState st;
-  std::string diverged;
-  int status = 0;
+  SolverOutcome out;
+  SolverLogState& st = out.log;
   while (true) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
+    const pid_t done = waitpid(pid, &out.status, WNOHANG);
     st.parse(tail.next());
     if (done == pid) break;
-    if (diverged.empty()) {
-      if (st.steps > 0 && st.delta_t > 0 && st.delta_t < dt_collapse)
-        diverged = fmt::format("time step collapse (deltaT = {:.3g} s < {:.3g} s)", st.delta_t, dt_collapse);
-      else if (st.courant_max > co_blowup)
-        diverged = fmt::format("Courant number blow-up (max Co = {:.3g}, limit maxCo = {})", st.courant_max,
-                               scene.foam.max_co);
-      if (!diverged.empty()) kill(-pid, SIGTERM);
+    if (out.diverged.empty()) {
+      if (st.steps > 0 && st.delta_t > 0 && st.delta_t < limits.dt_collapse)
+        out.diverged = fmt::format("time step collapse (deltaT = {:.3g} s < {:.3g} s)", st.delta_t, limits.dt_collapse);
+      else if (st.courant_max > limits.co_blowup)
+        out.diverged =
+            fmt::format("Courant number blow-up (max Co = {:.3g}, limit maxCo = {})", st.courant_max, limits.max_co);
+      if (!out.diverged.empty()) kill(-pid, SIGTERM);
     }
-    if (options.show_progress && st.steps > 0)
+    if (show_progress && st.steps > 0)
       progress.update(st.time, st.steps, fmt::format("dt {:.2e} s, Co {:.2f}", st.delta_t, st.courant_max));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   g_child = 0;
   st.parse(tail.next() + "\n");
-  result.solver_wall_seconds = seconds(std::chrono::steady_clock::now() - t_solver);
-  if (options.show_progress) progress.finish(st.time, st.steps);
+  return out;
+}
+
+// The signs of divergence in the solver's outcome: the one that stopped it, then those in its whole log (a run that
+// ends too fast for the watch is judged on these alone).
+std::vector<std::string> divergenceSigns(const SolverOutcome& o, const DivergenceLimits& limits) {
+  const SolverLogState& st = o.log;
+  std::vector<std::string> signs;
+  if (!o.diverged.empty()) signs.push_back(o.diverged);
+  if (st.fpe || (WIFSIGNALED(o.status) && WTERMSIG(o.status) == SIGFPE)) signs.push_back("floating point exception");
+  if (o.diverged.empty() && st.min_delta_t > 0 && st.min_delta_t < limits.dt_collapse)
+    signs.push_back(
+        fmt::format("time step collapse (deltaT down to {:.3g} s < {:.3g} s)", st.min_delta_t, limits.dt_collapse));
+  if (o.diverged.empty() && st.courant_max_seen > limits.co_blowup)
+    signs.push_back(
+        fmt::format("Courant number blow-up (max Co = {:.3g}, limit maxCo = {})", st.courant_max_seen, limits.max_co));
+  return signs;
+}
+
+// Why the solver's run does not count as finished; empty when it reached time.end cleanly.
+std::string failureReason(const SolverOutcome& o, const DivergenceLimits& limits, double end) {
+  const SolverLogState& st = o.log;
+  const auto signs = divergenceSigns(o, limits);
+  if (g_interrupted) return fmt::format("interrupted by signal {}", static_cast<int>(g_interrupted));
+  if (!signs.empty()) {
+    std::string why = "diverged: " + signs[0];
+    for (std::size_t k = 1; k < signs.size(); ++k) why += (k == 1 ? " after " : ", ") + signs[k];
+    return why;
+  }
+  if (!st.fatal.empty()) return "FOAM FATAL ERROR: " + st.fatal;
+  if (!(WIFEXITED(o.status) && WEXITSTATUS(o.status) == 0)) return "failed (" + describeStatus(o.status) + ")";
+  if (st.time < end - 1e-6 * std::max(1.0, end)) return fmt::format("stopped before time.end = {} s", end);
+  return {};
+}
+
+// The solver's counts and extremes, as its log gave them.
+void recordSolver(const SolverLogState& st, RunResult& result) {
   result.steps = st.steps;
   result.time_reached = st.time;
   result.min_delta_t = st.min_delta_t;
   result.max_delta_t = st.max_delta_t;
   result.max_courant = st.courant_max_seen;
   result.openfoam_version = st.version;
+}
 
-  const bool ok_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  const bool fpe = st.fpe || (WIFSIGNALED(status) && WTERMSIG(status) == SIGFPE);
-  // A run that ends too fast for the watch above is judged on its whole log.
-  std::vector<std::string> signs;
-  if (!diverged.empty()) signs.push_back(diverged);
-  if (fpe) signs.push_back("floating point exception");
-  if (diverged.empty() && st.min_delta_t > 0 && st.min_delta_t < dt_collapse)
-    signs.push_back(
-        fmt::format("time step collapse (deltaT down to {:.3g} s < {:.3g} s)", st.min_delta_t, dt_collapse));
-  if (diverged.empty() && st.courant_max_seen > co_blowup)
-    signs.push_back(fmt::format("Courant number blow-up (max Co = {:.3g}, limit maxCo = {})", st.courant_max_seen,
-                                scene.foam.max_co));
-  std::string why;
-  if (g_interrupted) {
-    why = fmt::format("interrupted by signal {}", static_cast<int>(g_interrupted));
-  } else if (!signs.empty()) {
-    why = "diverged: " + signs[0];
-    for (std::size_t k = 1; k < signs.size(); ++k) why += (k == 1 ? " after " : ", ") + signs[k];
-  } else if (!st.fatal.empty()) {
-    why = "FOAM FATAL ERROR: " + st.fatal;
-  } else if (!ok_exit) {
-    why = "failed (" + describeStatus(status) + ")";
-  } else if (st.time < end - 1e-6 * std::max(1.0, end)) {
-    why = fmt::format("stopped before time.end = {} s", end);
-  }
+}  // namespace
+
+RunResult runCase(const fs::path& dir, const Scene& scene, const MeshPlan& plan, const RunOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const int np = std::max(1, options.processes);
+  const std::string& app = scene.foam.solver;  // interFoam or interIsoFoam, both read the same case
+  checkOpenFoam(np, plan.needsSubset(), scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(), app);
+  RunResult result;
+  const SignalForward forward;
+  g_interrupted = 0;
+  for (const Stage& st : preStages(scene, plan, np)) runUtility(dir, st, 0.0, result);
+
+  const std::string solver = np > 1 ? fmt::format("{} (mpirun -np {})", app, np) : app;
+  const fs::path log = dir / ("log." + app);
+  result.stages.push_back("log." + app);
+  const double end = scene.time.end;
+  const DivergenceLimits limits = divergenceLimits(scene, plan);
+  mpsv::Progress progress(solver, end);
+  const auto t_solver = std::chrono::steady_clock::now();
+  const SolverOutcome outcome = watchSolver(solverArgv(app, np), dir, log, limits, options.show_progress, progress);
+  result.solver_wall_seconds = seconds(std::chrono::steady_clock::now() - t_solver);
+  const SolverLogState& st = outcome.log;
+  if (options.show_progress) progress.finish(st.time, st.steps);
+  recordSolver(st, result);
+
+  const std::string why = failureReason(outcome, limits, end);
   if (!why.empty())
     throw StageError(solver, st.time, log,
                      fmt::format("{} {} at simulated time {} s of {} s (step {}); see {}", solver, why, st.time, end,
                                  st.steps, log.string()));
-
-  if (np > 1) runUtility({"reconstructPar", {"reconstructPar"}, "log.reconstructPar"}, st.time);
+  if (np > 1) runUtility(dir, {"reconstructPar", {"reconstructPar"}, "log.reconstructPar"}, st.time, result);
   result.wall_seconds = seconds(std::chrono::steady_clock::now() - t_start);
   return result;
 }

@@ -1,5 +1,6 @@
-// Runs a generated case through OpenFOAM: blockMesh, topoSet/subsetMesh (staircase), topoSet (zones),
-// setFields, interFoam (serial, or decomposePar + mpirun + reconstructPar), each with its log in the case.
+// Runs a generated case through OpenFOAM: blockMesh, topoSet/subsetMesh (staircase), topoSet (reservoir zone,
+// pressure sensor zones), setFields, interFoam (serial, or decomposePar + mpirun + reconstructPar), each with its
+// log in the case.
 #pragma once
 
 #include <filesystem>
