@@ -1,14 +1,19 @@
 // mpsverify compare --scene SCENE --mps DIR --foam DIR --out DIR [--force] [--uncertainty STUDY/cost.json]
-// Compares the two runs and the reference data, writes metrics.json, the report and its figures, and exits
-// with status 1 when a tolerance fails (one line per failed metric).
+//                   [--junit FILE] [--baseline FILE]
+// Compares the two runs and the reference data, writes metrics.json, the report and its figures (and a JUnit
+// file), and exits with status 1 when a tolerance fails or a quantity drifted from the baseline (one line each).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
 #include "app/command.hpp"
 #include "app/common.hpp"
+#include "compare/baseline.hpp"
+#include "compare/junit.hpp"
 #include "compare/metrics.hpp"
+#include "compare/pressure_metrics.hpp"
 #include "compare/snapshots.hpp"
 #include "compare/uncertainty.hpp"
 #include "scene/output_contract.hpp"
@@ -22,7 +27,38 @@ struct CompareOptions {
   bool force = false;
   int snapshots = 4;
   std::string uncertainty;  // a study's cost.json
+  std::string junit;        // JUnit XML output
+  std::string baseline;     // a stored baseline to check for drift
 };
+
+// The baseline, read and matched to the runs before anything is written.
+std::optional<compare::Baseline> readBaseline(const std::string& file, const Scene& scene, const compare::RunData& mps,
+                                              const compare::RunData& foam) {
+  if (file.empty()) return std::nullopt;
+  std::ifstream in(file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("--baseline {}: not a JSON file: {}", file, e.what()));
+  }
+  compare::Baseline b = compare::Baseline::fromJson(j, file);
+  compare::checkBaselineMatches(b, scene.name, mps, foam, file);
+  return b;
+}
+
+void printDrift(const compare::DriftReport& drift) {
+  for (const auto& e : drift.entries) {
+    if (e.pass()) continue;
+    const auto& q = e.baseline;
+    if (e.missing)
+      fmt::print(stderr, "DRIFT {} ({}{}): in the baseline ({:.6g}), not in this run\n", q.name, q.code,
+                 q.probe.empty() ? "" : ", sensor " + q.probe, q.value);
+    else
+      fmt::print(stderr, "DRIFT {} ({}{}): baseline {:.6g}, now {:.6g}, change {:+.3g} beyond {:.3g}\n", q.name, q.code,
+                 q.probe.empty() ? "" : ", sensor " + q.probe, q.value, e.now, e.now - q.value, e.allowed);
+  }
+}
 
 int runCompare(const CompareOptions& o) {
   namespace fs = std::filesystem;
@@ -41,12 +77,29 @@ int runCompare(const CompareOptions& o) {
       throw std::runtime_error(fmt::format("--uncertainty {}: a study of scene '{}', not of '{}'", o.uncertainty,
                                            study.value("scene", ""), scene.name));
   }
-  claimOutputDirectory(o.out, o.force);
-  const fs::path out = o.out;
-
+  // Computed before the output directory is claimed: a run that lacks a file stops before anything is written.
   auto result = compare::compareRuns(scene, mps, foam);
   if (!o.uncertainty.empty()) compare::attachUncertainty(result, study, mps, foam);
-  std::ofstream(out / "metrics.json") << result.toJson().dump(2) << "\n";
+  const auto baseline = readBaseline(o.baseline, scene, mps, foam);
+  if (!o.junit.empty() && fs::exists(o.junit) && !o.force)
+    throw std::runtime_error(fmt::format("--junit {}: the file exists; add --force to overwrite it", o.junit));
+  claimOutputDirectory(o.out, o.force);
+  const fs::path out = o.out;
+  nlohmann::json metrics_json = result.toJson();
+  std::optional<compare::DriftReport> drift;
+  if (baseline) {
+    drift = compare::checkDrift(*baseline, compare::quantitiesOf(result, mps, foam), scene.drift);
+    metrics_json["baseline"] = drift->toJson();
+    metrics_json["baseline"]["file"] = o.baseline;
+    metrics_json["baseline"]["revision"] = baseline->revision;
+    metrics_json["baseline"]["relative"] = scene.drift.relative;
+  }
+  std::ofstream(out / "metrics.json") << metrics_json.dump(2) << "\n";
+  if (!o.junit.empty()) {
+    std::ofstream junit(o.junit);
+    junit << compare::junitXml(scene.name, result, drift ? &*drift : nullptr);
+    if (!junit) throw std::runtime_error(fmt::format("--junit {}: cannot write the file", o.junit));
+  }
 
   const auto pairs = compare::exportSnapshotPairs(o.mps, o.foam, out, o.snapshots);
   nlohmann::json snaps = nlohmann::json::array();
@@ -71,6 +124,7 @@ int runCompare(const CompareOptions& o) {
     inputs["reference"] = {{"front_csv", scene.reference->front_csv.string()},
                            {"length", scene.reference->length},
                            {"g", -scene.gravity.y}};
+  inputs["pressure"] = compare::writePressureSignals(scene, mps, foam, out);
   std::ofstream(out / "compare_inputs.json") << inputs.dump(2) << "\n";
 
   const auto script = sourceDir() / "reports" / "render_report.py";
@@ -80,8 +134,9 @@ int runCompare(const CompareOptions& o) {
     throw std::runtime_error(fmt::format("rendering the report failed; see {}", (out / "render.log").string()));
 
   for (const auto& m : result.metrics) {
-    fmt::print("{:<4} {:<24} {:<18} {:>10.4g}  (tolerance {})", m.tolerance ? (m.pass() ? "ok" : "FAIL") : "info",
-               m.name, m.code, m.value, m.tolerance ? fmt::format("{:.4g}", *m.tolerance) : std::string("none"));
+    fmt::print("{:<4} {:<28} {:<18} {:>10.4g}  (tolerance {})", m.tolerance ? (m.pass() ? "ok" : "FAIL") : "info",
+               m.probe.empty() ? m.name : m.name + " " + m.probe, m.code, m.value,
+               m.tolerance ? fmt::format("{:.4g}", *m.tolerance) : std::string("none"));
     if (m.uncertainty)
       fmt::print("  {} the numerical uncertainty {:.4g}", *m.withinUncertainty() ? "within" : "OUTSIDE",
                  *m.uncertainty);
@@ -90,10 +145,17 @@ int runCompare(const CompareOptions& o) {
     fmt::print("\n");
   }
   fmt::print("report: {}\n", (out / "report.html").string());
-  if (!result.passed()) {
+  if (drift) {
+    fmt::print("baseline {}: {} quantities, {} drifted\n", o.baseline, drift->entries.size(), drift->failures());
+    printDrift(*drift);
+  }
+  if (!result.passed() || (drift && !drift->passed())) {
     for (const auto& m : result.metrics)
       if (!m.pass())
-        fmt::print(stderr, "FAILED {} ({}): {:.4g} > tolerance {:.4g}\n", m.name, m.code, m.value, *m.tolerance);
+        fmt::print(stderr, "FAILED {} ({}{}): {} > tolerance {:.4g}\n", m.name, m.code,
+                   m.probe.empty() ? "" : ", sensor " + m.probe,
+                   std::isnan(m.value) ? "no value (" + m.description + ")" : fmt::format("{:.4g}", m.value),
+                   *m.tolerance);
     return 1;
   }
   return 0;
@@ -112,6 +174,11 @@ const RegisterCommand registration{
       sub.add_option("--uncertainty", o->uncertainty,
                      "a convergence study's cost.json (study-cost): between-code differences beside the combined "
                      "numerical uncertainty")
+          ->check(CLI::ExistingFile);
+      sub.add_option("--junit", o->junit,
+                     "also write the verdicts as JUnit XML to this file (one testcase per metric)");
+      sub.add_option("--baseline", o->baseline,
+                     "a baseline (baseline save): report every change since it, fail on drift")
           ->check(CLI::ExistingFile);
       return [o] { return runCompare(*o); };
     }};

@@ -1,5 +1,6 @@
 #include "compare/metrics.hpp"
 
+#include "compare/pressure_metrics.hpp"
 #include "scene/output_contract.hpp"
 
 #include <fmt/format.h>
@@ -79,7 +80,8 @@ bool Comparison::passed() const {
 nlohmann::json Comparison::toJson() const {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& m : metrics) {
-    nlohmann::json j = {{"name", m.name}, {"code", m.code}, {"value", m.value}, {"description", m.description}};
+    nlohmann::json j = {
+        {"name", m.name}, {"code", m.code}, {"value", m.value}, {"description", m.description}, {"probe", m.probe}};
     j["tolerance"] = m.tolerance ? nlohmann::json(*m.tolerance) : nlohmann::json(nullptr);
     j["pass"] = m.tolerance ? nlohmann::json(m.pass()) : nlohmann::json(nullptr);
     j["numerical_uncertainty"] = m.uncertainty ? nlohmann::json(*m.uncertainty) : nlohmann::json(nullptr);
@@ -189,6 +191,8 @@ Comparison compareRuns(const Scene& scene, const RunData& mps, const RunData& fo
                          toleranceOf(scene, "overflow_rms_relative"),
                          "RMS of q_mps(t) - q_foam(t), relative to the final q_foam"});
   }
+  const auto pressure = pressureMetrics(scene, mps, foam);
+  c.metrics.insert(c.metrics.end(), pressure.begin(), pressure.end());
   return c;
 }
 

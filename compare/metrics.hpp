@@ -26,17 +26,19 @@ RunData readRun(const std::filesystem::path& dir);
 
 struct Metric {
   Metric(std::string name_, std::string code_, double value_, std::optional<double> tolerance_,
-         std::string description_)
+         std::string description_, std::string probe_ = "")
       : name(std::move(name_)),
         code(std::move(code_)),
         value(value_),
         tolerance(tolerance_),
-        description(std::move(description_)) {}
+        description(std::move(description_)),
+        probe(std::move(probe_)) {}
   std::string name;  // a tolerance key of the scene (knownToleranceKeys) or an informative name
   std::string code;  // "mps", "interFoam" or "mps vs interFoam"
   double value = 0.0;
   std::optional<double> tolerance;
   std::string description;
+  std::string probe;  // the pressure sensor a metric belongs to; empty for the others
   // Between-code metrics with a convergence study: the combined numerical uncertainty in the metric's units.
   std::optional<double> uncertainty;
   std::string uncertainty_note;  // where it comes from, or why there is none

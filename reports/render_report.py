@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Renders the comparison report (report.md, self-contained report.html) and its PNG figures.
 
-Input: OUT/compare_inputs.json and OUT/metrics.json, both written by `mpsverify compare`. All numbers come
-from those files and the runs' series.csv; this script computes no metric of its own.
+Input: OUT/compare_inputs.json, OUT/metrics.json and (scenes with wall pressure sensors) OUT/pressure.csv, all
+written by `mpsverify compare`. All numbers come from those files and the runs' series.csv; this script computes
+no metric and filters no signal of its own.
 Needs Debian's python3-matplotlib, python3-numpy and python3-meshio (run with /usr/bin/python3).
 """
 import base64
@@ -127,6 +128,70 @@ def figure_snapshots(inputs, out):
     return True
 
 
+def read_pressure(path):
+    """OUT/pressure.csv (long form: sensor,source,T,P,P_filtered) as {(sensor, source): {"T", "P", "P_filtered"}}."""
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    signals = {}
+    for r in rows:
+        s = signals.setdefault((r["sensor"], r["source"]), {"T": [], "P": [], "P_filtered": []})
+        for key in ("T", "P", "P_filtered"):
+            s[key].append(float(r[key]))
+    return {k: {name: np.array(v) for name, v in s.items()} for k, s in signals.items()}
+
+
+def code_label(code):
+    return {"mps": "MPS"}.get(code, code)
+
+
+def sensor_placement(sensor):
+    """The sensor's face in words: the wall x and y range of a vertical face, else its endpoints."""
+    (x0, y0), (x1, y1) = sensor["from"], sensor["to"]
+    if x0 == x1:
+        return "wall x = %.4g m, y = %.4g to %.4g m" % (x0, min(y0, y1), max(y0, y1))
+    if y0 == y1:
+        return "wall y = %.4g m, x = %.4g to %.4g m" % (y0, min(x0, x1), max(x0, x1))
+    return "face (%.4g, %.4g) to (%.4g, %.4g) m" % (x0, y0, x1, y1)
+
+
+def figure_pressure(pressure, sensor, signals, out):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    name = sensor["name"]
+    ax.axvspan(*pressure["plateau"], color="0.85", alpha=0.5, lw=0, label="plateau window")
+    for code, colour in zip(pressure["codes"], (MPS_COLOUR, FOAM_COLOUR)):
+        s = signals.get((name, code))
+        if s is None:
+            continue
+        ax.plot(s["T"], s["P"], color=colour, lw=0.6, alpha=0.5, label="%s, raw" % code_label(code))
+        ax.plot(s["T"], s["P_filtered"], color=colour, lw=2.0, label="%s, filtered" % code_label(code))
+    exp = signals.get((name, "experiment"))
+    if exp is not None:
+        ax.plot(exp["T"], exp["P"], "ko", ms=3, mfc="none", label="experiment", zorder=4)
+        ax.plot(exp["T"], exp["P_filtered"], "k--", lw=1.2, label="experiment, filtered", zorder=5)
+    ax.axhline(pressure["impact_level"], color="0.4", lw=0.6, ls=":")
+    ax.set_xlabel("T = t sqrt(g/H)")
+    ax.set_ylabel("P = p / (rho g H)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    ax.set_title("Sensor %s: %s (H = %.4g m, filter sigma = %.3g in T)"
+                 % (name, sensor_placement(sensor), pressure["height"], pressure["filter_width"]), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def pressure_text(pressure):
+    """What the pressure metrics compared: scales, filter and windows, in one paragraph."""
+    return ("Wall pressures in T = t sqrt(g/H) and P = p / (rho g H), H = %.4g m, rho = %.4g kg/m3, g = %.4g m/s2. "
+            "One low-pass filter for both codes and the experiment: a Gaussian kernel smoother in T with "
+            "sigma = %.3g (filter width), each sample weighted by its share of time, truncated at 4 sigma. "
+            "First impact: the filtered P reaches %.3g; "
+            "plateau window T in [%.3g, %.3g]; RMS and noise window T in [%.3g, %.3g]."
+            % (pressure["height"], pressure["density"], pressure["g"], pressure["filter_width"],
+               pressure["impact_level"], pressure["plateau"][0], pressure["plateau"][1], pressure["window"][0],
+               pressure["window"][1]))
+
+
 def fmt_value(v):
     if v is None:
         return "-"
@@ -150,15 +215,42 @@ def main(out_dir):
     figures.append(("volume.png", "Fluid volume in the domain against time"))
     if figure_snapshots(inputs, os.path.join(out_dir, "snapshots.png")):
         figures.append(("snapshots.png", "Side-by-side snapshots"))
+    pressure = inputs.get("pressure")
+    sensor_rows = []
+    if pressure:
+        signals = read_pressure(pressure["file"])
+        for sensor in pressure["sensors"]:
+            f = "pressure_%s.png" % sensor["name"]
+            figure_pressure(pressure, sensor, signals, os.path.join(out_dir, f))
+            figures.append((f, "Wall pressure at sensor %s (%s): raw (thin) and filtered (thick) P of both codes%s"
+                            % (sensor["name"], sensor_placement(sensor),
+                               ", the experiment's points" if sensor["reference"] else "")))
+            sensor_rows.append([sensor["name"], "(%.4g, %.4g)" % tuple(sensor["from"]),
+                                "(%.4g, %.4g)" % tuple(sensor["to"]), sensor_placement(sensor),
+                                sensor["reference"] or "none"])
 
-    verdict = "PASS" if metrics["passed"] else "FAIL"
+    baseline = metrics.get("baseline")
+    passed = metrics["passed"] and (baseline is None or baseline["passed"])
+    verdict = "PASS" if passed else "FAIL"
+    drift_header = ["quantity", "code", "probe", "baseline", "now", "change", "allowed change", "result"]
+    drift_rows = []
+    if baseline:
+        for q in baseline["quantities"]:
+            drift_rows.append([q["name"], q["code"], q.get("probe", ""), fmt_value(q["baseline"]),
+                               fmt_value(q["now"]), fmt_value(q["change"]), fmt_value(q["allowed"]),
+                               {"drift": "FAIL", "missing": "FAIL"}.get(q["state"], q["state"])])
+        baseline_text = ("Against the baseline `%s` (%s): %d quantities, %d drifted. A quantity may change by its "
+                         "[drift] tolerance where the scene sets one, otherwise by %s of its baseline value."
+                         % (baseline["file"], baseline.get("revision", ""), len(baseline["quantities"]),
+                            baseline["failures"], fmt_value(baseline["relative"])))
     runs = [("MPS", inputs["mps"]["run"], "l0"), ("interFoam", inputs["foam"]["run"], "cell")]
     with_uncertainty = any(m.get("numerical_uncertainty") is not None or m.get("uncertainty_note")
                            for m in metrics["metrics"])
+    with_probe = any(m.get("probe") for m in metrics["metrics"])
     metric_rows = []
     for m in metrics["metrics"]:
-        row = [m["name"], m["code"], fmt_value(m["value"]), fmt_value(m["tolerance"]),
-               {True: "pass", False: "FAIL", None: "info"}[m["pass"]]]
+        row = [m["name"], m["code"]] + ([m.get("probe", "")] if with_probe else []) + [
+            fmt_value(m["value"]), fmt_value(m["tolerance"]), {True: "pass", False: "FAIL", None: "info"}[m["pass"]]]
         if with_uncertainty:
             u = m.get("numerical_uncertainty")
             row += [fmt_value(u) if u is not None else "", m.get("within_numerical_uncertainty") or
@@ -180,15 +272,20 @@ def main(out_dir):
         lines += ["| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |" for r in rows]
         return "\n".join(lines)
 
-    metric_header = ["metric", "code", "value", "tolerance", "result"]
+    metric_header = ["metric", "code"] + (["probe"] if with_probe else []) + ["value", "tolerance", "result"]
     if with_uncertainty:
         metric_header += ["numerical uncertainty", "difference within it"]
     metric_header += ["definition"]
     cost_header = ["code", "resolution", "elements", "steps", "wall time [s]"]
     arrival_header = ["Z", "T_exp", "T_sim", "T_sim - T_exp"]
+    sensor_header = ["sensor", "face from (x, y) [m]", "face to (x, y) [m]", "placement", "experiment table"]
     md = ["# %s: MPS vs interFoam — %s" % (inputs["scene"], verdict), "", inputs.get("description", ""), "",
           "Scene file: `%s`" % inputs["scene_file"], "", "## Metrics", "", md_table(metric_header, metric_rows), "",
           "## Cost", "", md_table(cost_header, cost_rows), ""]
+    if baseline:
+        md += ["## Change since the baseline", "", baseline_text, "", md_table(drift_header, drift_rows), ""]
+    if pressure:
+        md += ["## Wall pressure sensors", "", pressure_text(pressure), "", md_table(sensor_header, sensor_rows), ""]
     for code, a, rows in arrival_tables:
         md += ["## Front arrival, %s (raw, no time shift)" % code, "",
                "Reached %d marks: mean %+.3f, mean |error| %.3f, RMS %.3f" % (a["reached"], a["mean"], a["mean_abs"], a["rms"]),
@@ -204,18 +301,28 @@ def main(out_dir):
         for r in rows:
             cls = ' class="fail"' if fail_col is not None and r[fail_col] == "FAIL" else ""
             body += "<tr%s>" % cls + "".join("<td>%s</td>" % html.escape(str(c)) for c in r) + "</tr>"
-        return "<table>%s%s</table>" % (h, body)
+        return "<div class='wide'><table>%s%s</table></div>" % (h, body)
 
-    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>%s</title>" % html.escape(inputs["scene"]),
-             "<style>body{font-family:sans-serif;max-width:60em;margin:2em auto}table{border-collapse:collapse}"
+    # Readable at a phone's width: the page follows the device width and wide tables scroll inside their box.
+    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'>"
+             "<meta name='viewport' content='width=device-width, initial-scale=1'><title>%s</title>"
+             % html.escape(inputs["scene"]),
+             "<style>body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 0.5em}"
+             "table{border-collapse:collapse}.wide{overflow-x:auto}"
              "td,th{border:1px solid #ccc;padding:3px 6px;font-size:90%}tr.fail{background:#fdd}"
-             ".verdict{font-size:150%;font-weight:bold;color:" + ("#080" if metrics["passed"] else "#c00") + "}</style>"
+             ".verdict{font-size:150%;font-weight:bold;color:" + ("#080" if passed else "#c00") + "}</style>"
              "</head><body>",
              "<h1>%s: MPS vs interFoam</h1><p class='verdict'>%s</p>" % (html.escape(inputs["scene"]), verdict),
              "<p>%s</p><p>Scene file: <code>%s</code></p>" % (html.escape(inputs.get("description", "")),
                                                            html.escape(inputs["scene_file"])),
-             "<h2>Metrics</h2>", html_table(metric_header, metric_rows, 4),
+             "<h2>Metrics</h2>", html_table(metric_header, metric_rows, metric_header.index("result")),
              "<h2>Cost</h2>", html_table(cost_header, cost_rows)]
+    if baseline:
+        parts += ["<h2>Change since the baseline</h2>", "<p>%s</p>" % html.escape(baseline_text),
+                  html_table(drift_header, drift_rows, drift_header.index("result"))]
+    if pressure:
+        parts += ["<h2>Wall pressure sensors</h2>", "<p>%s</p>" % html.escape(pressure_text(pressure)),
+                  html_table(sensor_header, sensor_rows)]
     for code, a, rows in arrival_tables:
         parts += ["<h2>Front arrival, %s (raw, no time shift)</h2>" % html.escape(code),
                   "<p>Reached %d marks: mean %+.3f, mean |error| %.3f, RMS %.3f</p>" % (a["reached"], a["mean"], a["mean_abs"], a["rms"]),

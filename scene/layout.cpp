@@ -128,7 +128,9 @@ std::vector<TableDeclaration> makeLayout() {
        {S::text("name", "the sensor's name: letters, digits and _"),
         S::point("from", "[x, y] in m, one end of the sensor's face, on a wall"),
         S::point("to", "[x, y] in m, the other end, on the same wall segment"),
-        S::text("reference", "a path to the experiment's table T, P (relative to the scene file)").optionalKey("none")},
+        S::text("reference", "a path to the experiment's table T, P (relative to the scene file)").optionalKey("none"),
+        S::flag("judged", "whether the [tolerances] apply to the sensor's metrics (false: informative)")
+            .byDefault(true)},
        true},
       {"probes.reservoir",
        parser,
@@ -160,6 +162,20 @@ std::vector<TableDeclaration> makeLayout() {
             .byDefault(0.1),
         S::point("plateau", "a window [T0, T1] of the quasi-steady mean", "").byDefault(Vec2{3.0, 5.5}),
         S::point("window", "a window [T0, T1] of the RMS differences and the noise", "").byDefault(Vec2{2.0, 7.0})}},
+      {"drift", parser, "how far a run may move from a stored baseline (compare --baseline)",
+       [] {
+         std::vector<SettingSpec> keys = {
+             S::number("relative",
+                       "the allowed change of any quantity without its own key, relative to the "
+                       "baseline's value")
+                 .range(0.0, 1.0)
+                 .byDefault(1e-3)};
+         for (const auto& k : knownToleranceKeys())
+           keys.push_back(S::number(k, "an allowed absolute change of the metric, in its units")
+                              .range(0.0, 1e6)
+                              .optionalKey("drift.relative"));
+         return keys;
+       }()},
       {"tolerances", parser, "pass/fail tolerances of the comparator's metrics",
        [] {
          std::vector<SettingSpec> keys;

@@ -411,6 +411,7 @@ void readPressureSensors(TableReader& probes, Scene& s) {
     });
     if (!word) r.fail("name", "a name of letters, digits and _ (a column of pressure.csv)", r.find("name"));
     if (!names.insert(sensor.name).second) r.fail("name", "a name no other sensor has", r.find("name"));
+    sensor.judged = v.flag("judged");
     sensor.from = v.point("from");
     sensor.to = v.point("to");
     if (std::hypot(sensor.to.x - sensor.from.x, sensor.to.y - sensor.from.y) <= 0.0)
@@ -489,6 +490,15 @@ void readComparison(TableReader& root, Scene& s) {
     rp.finish();
     s.comparison.pressure = c;
   }
+  r.finish();
+}
+
+void readDrift(TableReader& root, Scene& s) {
+  auto r = root.table("drift", false);
+  const SettingValues v = r.read(layout("drift"));
+  s.drift.relative = v.number("relative");
+  for (const auto& k : knownToleranceKeys())
+    if (v.has(k)) s.drift.absolute[k] = v.number(k);
   r.finish();
 }
 
@@ -620,6 +630,7 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
   readReference(root, s);
   readComparison(root, s);
   readTolerances(root, s);
+  readDrift(root, s);
   root.finish();
   validateGeometry(s);
   return s;

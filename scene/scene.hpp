@@ -101,6 +101,7 @@ struct PressureSensor {
   std::string name;
   Vec2 from, to;
   std::filesystem::path reference_csv;  // the experiment's T, P table; empty: none
+  bool judged = true;                   // the [tolerances] apply to its metrics; false: they are informative
 };
 
 struct Probes {
@@ -134,6 +135,13 @@ struct Comparison {
   std::optional<PressureComparison> pressure;
 };
 
+// How far a run may move from a stored baseline (compare/baseline.hpp): a metric's own absolute change where
+// [drift] names it, otherwise `relative` times the baseline's value.
+struct DriftTolerances {
+  double relative = 1e-3;
+  std::map<std::string, double> absolute;  // metric name -> allowed |change|, in the metric's units
+};
+
 struct Scene {
   std::filesystem::path file;  // the file it was read from
   std::string name;
@@ -152,6 +160,7 @@ struct Scene {
   Probes probes;
   std::optional<Reference> reference;
   std::map<std::string, double> tolerances;  // metric name -> tolerance
+  DriftTolerances drift;
   Comparison comparison;
   // The scheme of each kind, by kind table ("mps.pressure_source" -> "pnd"), and the settings of every named
   // effect and every scheme table, by table ("mps.collision", "mps.pressure_source.pnd").
