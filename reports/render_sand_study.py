@@ -80,9 +80,12 @@ def load_sweep(sweep_dir, width):
     if not os.path.exists(path):
         return None
     rows = read_rows(path)
+    # The wall times are in costs.csv, row for row (results.csv holds only what the runs computed).
+    costs_path = os.path.join(sweep_dir, "costs.csv")
+    costs = read_rows(costs_path) if os.path.exists(costs_path) else [{} for _ in rows]
     keys = [k for k in rows[0].keys() if k.startswith("column.")] if rows else []
     out = {}
-    for r in rows:
+    for r, cost in zip(rows, costs):
         h = float(r["column.height"])
         g = float(r.get("column.sand_fraction", "0") or 0)
         name = run_name(r, keys)
@@ -95,7 +98,7 @@ def load_sweep(sweep_dir, width):
             v0, v1 = float(r["initial_fluid_volume"]), float(r["fluid_volume"])
             rec.update(q=q, q_sand=qs, q0=width * h, q_rel=q / (width * h),
                        gamma_prime=qs / q if q > 0 else float("nan"), balance=abs(v1 - v0) / v0,
-                       lost=float(r["lost"] or 0), wall=float(r["wall_seconds"]), elements=int(r["elements"]),
+                       lost=float(r["lost"] or 0), wall=float(cost.get("wall_seconds") or "nan"), elements=int(r["elements"]),
                        steps=int(r["steps"]))
         out[(h, g)] = rec
     return out

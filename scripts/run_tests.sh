@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test command of the README: set up, build, and run every test CI runs (all labels but long, open and hard),
+# The test command of the README: set up, build, and run every test CI runs (all labels but long, open, hard and cluster),
 # two at a time. CTest's own results go to build/test-results/ctest.xml (JUnit). With CI set (as the CI
 # server sets it) the build treats warnings as errors and the unit label runs once more under AddressSanitizer and
 # UndefinedBehaviorSanitizer (the asan preset, build-asan/).
@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p build/test-results
-ctest --test-dir build -LE 'long|open|hard' -j2 --output-on-failure --timeout 1500 \
+ctest --test-dir build -LE 'long|open|hard|cluster' -j2 --output-on-failure --timeout 1500 \
   --output-junit test-results/ctest.xml "$@"
 if [ -n "${CI:-}" ]; then
   cmake --preset asan

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
           libfmt-dev libspdlog-dev libgtest-dev libbenchmark-dev python3-meshio python3-matplotlib python3-numpy
-          openfoam)
+          openfoam parallel slurm-wlm munge chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,8 +7,10 @@
 #           its fast subset is in scene/hard_subset_test.cpp
 #   open  - physical requirements the solver does not meet yet (docs/results.md); not run by CI,
 #           kept so that the failure stays measured and visible
+#   cluster - a sweep run by the built-in runner, GNU parallel and a single-node Slurm the test starts (needs
+#           parallel, slurm-wlm, munge and root; what is missing is skipped; a minute)
 include(GoogleTest)
-foreach(group unit scene foam long open hard)
+foreach(group unit scene foam long open hard cluster)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*.cpp)
   if(NOT sources)
     continue()
