@@ -1,5 +1,6 @@
 // CI regression: `mpsverify verify` on the coarse dam break and the coarse pure-water run-up passes the scenes'
-// tolerances, and a deliberately wrong run (gravity 10 % off in MPS) makes `compare` fail.
+// tolerances and has not drifted from the committed baselines (baselines/), and a deliberately wrong run (gravity
+// 10 % off in MPS) makes `compare` fail.
 #include <gtest/gtest.h>
 
 #include "compare/series.hpp"
@@ -23,20 +24,28 @@ CommandResult verify(const std::string& scene, const fs::path& dir, const std::s
                fs::path(dir.string() + ".out"));
 }
 
+// A committed baseline of a CI resolution (baselines/, saved with `mpsverify baseline save`).
+std::string baseline(const std::string& name) {
+  return fmt::format("'{}'", (fs::path(MPSV_SOURCE_DIR) / "baselines" / (name + ".json")).string());
+}
+
 }  // namespace
 
 // The coarse regression runs the source study's standard scheme (PND source): at L/20 against 20 cells per L
 // its front stays closer to interFoam's than the scene's own HS + ECS source does (docs/results.md).
-constexpr const char* kCoarseDamBreak = "--set mps.l0=0.0073 --set foam.cell=0.0073 --set mps.pressure_source.scheme=pnd";
+constexpr const char* kCoarseDamBreak =
+    "--set mps.l0=0.0073 --set foam.cell=0.0073 --set mps.pressure_source.scheme=pnd";
 
 TEST(Verify, CoarseDamBreakPasses) {
   MPSV_REQUIRE_OPENFOAM();
   const auto dir = outputDir("verify_dam_break");
-  const auto r = verify("dam_break.toml", dir, kCoarseDamBreak);
+  const auto r =
+      verify("dam_break.toml", dir, fmt::format("{} --baseline {}", kCoarseDamBreak, baseline("dam_break_L20")));
   const auto m = metricsOf(dir);
   printMetrics(m);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(m["passed"].get<bool>());
+  EXPECT_EQ(m["baseline"]["failures"], 0) << r.output;
   for (const char* f : {"report.md", "report.html", "front.png", "snapshots.png", "volume.png"})
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
 }
@@ -56,11 +65,14 @@ TEST(Verify, CoarseRunUpPasses) {
   MPSV_REQUIRE_OPENFOAM();
   const auto dir = outputDir("verify_runup");
   // MPS at the study's 5 mm (10 mm leaves a 0.1 m column only 10 particles tall), interFoam at 10 mm.
-  const auto r = verify("runup.toml", dir, "--set mps.l0=0.005 --set foam.cell=0.01");
+  const auto r =
+      verify("runup.toml", dir,
+             fmt::format("--set mps.l0=0.005 --set foam.cell=0.01 --baseline {}", baseline("runup_5mm_10mm")));
   const auto m = metricsOf(dir);
   printMetrics(m);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(m["passed"].get<bool>());
+  EXPECT_EQ(m["baseline"]["failures"], 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "report" / "overflow.png"));
 }
 

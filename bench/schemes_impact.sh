@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The MPS schemes on wall pressure: every scheme of bench/schemes.sh on Buchner's impact dam break
+# (scenes/dam_break_impact.toml) at one l0, all in this run, against the experiment and one interFoam run. For
+# each scheme, sensor P1: the plateau mean's relative error, the RMS of filtered P against the experiment over the
+# window, the raw signal's noise (RMS of raw minus filtered), the filtered peak, the first impact's |dT|, the RMS
+# against interFoam, and the wall time (with its ratio to the standard scheme's).
+# Usage: bench/schemes_impact.sh [OUTDIR] [THREADS] [L0] [FOAM_CELL]   (build first: scripts/setup.sh)
+#   defaults: out/bench_schemes_impact, nproc, H/40 = 0.015 m, 30 mm cells
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/bench_schemes_impact}
+threads=${2:-$(nproc)}
+l0=${3:-0.015}
+cell=${4:-0.03}
+bin=build/app/mpsverify
+scene=scenes/dam_break_impact.toml
+mkdir -p "$out"
+if [ ! -f "$out/foam/run.json" ]; then
+  "$bin" foam "$scene" --out "$out/foam" --force --quiet --np 2 --set foam.cell="$cell" > "$out/foam.log" 2>&1 ||
+    { echo "interFoam run failed: $out/foam.log"; exit 1; }
+fi
+standard="mps.pressure_source.scheme=pnd mps.pressure_gradient.scheme=min mps.laplacian.scheme=standard mps.surface_condition.scheme=particle_centres"
+schemes=(
+  "standard|"
+  "HL|mps.laplacian.scheme=hl"
+  "HS|mps.pressure_source.scheme=hs"
+  "HS+ECS|mps.pressure_source.scheme=hs_ecs"
+  "HS+ECS_lattice|mps.pressure_source.scheme=hs_ecs_lattice"
+  "HS+ECS+HL|mps.pressure_source.scheme=hs_ecs mps.laplacian.scheme=hl"
+  "CMPS|mps.pressure_gradient.scheme=cmps"
+  "mixed|mps.pressure_source.scheme=mixed"
+  "HS+ECS+HL+CMPS|mps.pressure_source.scheme=hs_ecs mps.laplacian.scheme=hl mps.pressure_gradient.scheme=cmps"
+  "surface_l0/2|mps.surface_condition.scheme=half_spacing_out"
+  "HS+ECS_lat+l0/2|mps.pressure_source.scheme=hs_ecs_lattice mps.surface_condition.scheme=half_spacing_out"
+)
+printf "%-16s %8s %7s %9s %8s %8s %7s %8s %8s  %s\n" scheme wall_s steps plateau rms_exp noise peak "|dT_imp|" rms_foam status
+base=""
+for entry in "${schemes[@]}"; do
+  name=${entry%%|*}
+  sets=""
+  for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
+  dir="$out/$(echo "$name" | tr '+/' '__')"
+  # shellcheck disable=SC2086
+  OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet --set mps.l0="$l0" \
+    $sets > "$dir.log" 2>&1
+  "$bin" compare --scene "$scene" --mps "$dir" --foam "$out/foam" --out "$dir.compare" --force --snapshots 0 \
+    > "$dir.compare.log" 2>&1
+  /usr/bin/python3 - "$dir" "$name" "$base" <<'PY'
+import json, sys
+d, name, base = sys.argv[1], sys.argv[2], sys.argv[3]
+run = json.load(open(d + "/run.json"))
+try:
+    metrics = json.load(open(d + ".compare/metrics.json"))["metrics"]
+except (OSError, ValueError, KeyError):
+    metrics = []
+def value(metric, code="mps", probe="P1"):
+    for m in metrics:
+        if m.get("name") == metric and m.get("code") == code and m.get("probe") == probe:
+            v = m.get("value")
+            return float("nan") if v is None else v
+    return float("nan")
+ratio = "" if not base else " (%.2fx)" % (run["wall_seconds"] / float(base))
+status = run.get("status", "?")
+if status != "completed":
+    print("%-16s %8.2f %7d %s: %s%s" % (name, run["wall_seconds"], run["steps"], status,
+          run.get("failure", "")[:100], ratio))
+    sys.exit(0)
+print("%-16s %8.2f %7d %8.1f%% %8.3f %8.3f %7.3f %8.3f %8.3f  %s%s" % (name, run["wall_seconds"], run["steps"],
+      100 * value("pressure_plateau_relative"), value("pressure_rms"), value("pressure_noise"),
+      value("pressure_peak"), value("pressure_impact_time"), value("pressure_rms_between", "mps vs interFoam"),
+      status, ratio))
+PY
+  [ -n "$base" ] || base=$(/usr/bin/python3 -c "import json;print(json.load(open('$dir/run.json'))['wall_seconds'])")
+done
