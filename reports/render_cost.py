@@ -310,14 +310,17 @@ def main(out_dir):
         h = "<tr>" + "".join("<th>%s</th>" % html.escape(c) for c in head) + "</tr>"
         body = "".join("<tr>" + "".join("<td>%s</td>" % html.escape(str(c)).replace("  ", "&nbsp;&nbsp;") for c in r)
                        + "</tr>" for r in rows)
-        return "<table>%s%s</table>" % (h, body)
+        return "<div class='wide'><table>%s%s</table></div>" % (h, body)
 
     def inline_code(text):
         parts = html.escape(text).split("`")
         return "".join(("<code>%s</code>" if k % 2 else "%s") % p for k, p in enumerate(parts))
 
-    page = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>%s</title>" % html.escape(title),
-            "<style>body{font-family:sans-serif;max-width:64em;margin:2em auto}table{border-collapse:collapse}"
+    # Readable at a phone's width: the page follows the device width and wide tables scroll inside their box.
+    page = ["<!DOCTYPE html><html><head><meta charset='utf-8'>"
+            "<meta name='viewport' content='width=device-width, initial-scale=1'><title>%s</title>" % html.escape(title),
+            "<style>body{font-family:sans-serif;max-width:64em;margin:1em auto;padding:0 0.5em}"
+            "table{border-collapse:collapse}.wide{overflow-x:auto}img{max-width:100%}code{overflow-wrap:anywhere}"
             "td,th{border:1px solid #ccc;padding:3px 6px;font-size:90%}</style></head><body>",
             "<h1>%s</h1><p>%s</p>" % (html.escape(title), html.escape(cost.get("description", "")))]
     page += ["<p>%s</p>" % inline_code(s) for s in setup]

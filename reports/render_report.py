@@ -308,7 +308,7 @@ def main(out_dir):
              "<meta name='viewport' content='width=device-width, initial-scale=1'><title>%s</title>"
              % html.escape(inputs["scene"]),
              "<style>body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 0.5em}"
-             "table{border-collapse:collapse}.wide{overflow-x:auto}"
+             "table{border-collapse:collapse}.wide{overflow-x:auto}code{overflow-wrap:anywhere}"
              "td,th{border:1px solid #ccc;padding:3px 6px;font-size:90%}tr.fail{background:#fdd}"
              ".verdict{font-size:150%;font-weight:bold;color:" + ("#080" if passed else "#c00") + "}</style>"
              "</head><body>",

@@ -4,6 +4,7 @@
 // asserts that verdict with the numbers behind it.
 #include <gtest/gtest.h>
 
+#include "browser_check.hpp"
 #include "foam_test_util.hpp"
 
 using namespace mpsv::foamtest;
@@ -64,4 +65,6 @@ TEST(Impact, CoarseRunOfBothCodesMeasuresTheWallPressure) {
   EXPECT_LT(foam_run["crosscheck"]["wall_pressure"]["max_abs_difference_whole_faces_pa"].get<double>(), 1.0);
   for (const char* f : {"pressure_P1.png", "pressure_P2.png", "pressure.csv", "report.html"})
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
+  // The report as a reader sees it: every figure loads, no error, readable at a phone's width.
+  expectReadsInABrowser(dir / "report" / "report.html", "report_impact", 5);
 }

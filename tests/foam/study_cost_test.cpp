@@ -4,6 +4,7 @@
 // grid convergence index of every scalar is the one its ladder gives, and a second invocation reruns nothing.
 #include <gtest/gtest.h>
 
+#include "browser_check.hpp"
 #include "compare/gci.hpp"
 #include "compare/metrics.hpp"
 #include "foam_test_util.hpp"
@@ -39,6 +40,7 @@ TEST(StudyCost, TinyDamBreakLadderIsConsistentAndResumable) {
   for (const char* f : {"cost.csv", "cost.json", "cost.md", "cost.html", "cost_front.png", "convergence.png",
                         "fronts.png", "stages.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+  expectReadsInABrowser(dir / "cost.html", "cost_dam_break", 3);
   const auto cost = readJson(dir / "cost.json");
   ASSERT_EQ(cost["runs"].size(), 6u);
 
