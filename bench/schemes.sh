@@ -18,21 +18,7 @@ if [ ! -f "$out/foam/run.json" ]; then
   "$bin" foam "$scene" --out "$out/foam" --force --quiet --set foam.cell="$cell" > "$out/foam.log" 2>&1 ||
     { echo "interFoam run failed: $out/foam.log"; exit 1; }
 fi
-# Each entry changes the standard scheme (the source study's) in the named parts only.
-standard="mps.pressure_source.scheme=pnd mps.pressure_gradient.scheme=min mps.laplacian.scheme=standard mps.surface_condition.scheme=particle_centres"
-schemes=(
-  "standard|"
-  "HL|mps.laplacian.scheme=hl"
-  "HS|mps.pressure_source.scheme=hs"
-  "HS+ECS|mps.pressure_source.scheme=hs_ecs"
-  "HS+ECS_lattice|mps.pressure_source.scheme=hs_ecs_lattice"
-  "HS+ECS+HL|mps.pressure_source.scheme=hs_ecs mps.laplacian.scheme=hl"
-  "CMPS|mps.pressure_gradient.scheme=cmps"
-  "mixed|mps.pressure_source.scheme=mixed"
-  "HS+ECS+HL+CMPS|mps.pressure_source.scheme=hs_ecs mps.laplacian.scheme=hl mps.pressure_gradient.scheme=cmps"
-  "surface_l0/2|mps.surface_condition.scheme=half_spacing_out"
-  "HS+ECS_lat+l0/2|mps.pressure_source.scheme=hs_ecs_lattice mps.surface_condition.scheme=half_spacing_out"
-)
+source bench/scheme_variants.sh
 printf "%-16s %8s %7s %8s %8s %8s %9s %9s  %s\n" scheme wall_s steps ppe_it "mean|dT|" rms_dT front_rms front_max status
 base=""
 for entry in "${schemes[@]}"; do

@@ -11,24 +11,12 @@
 #include <limits>
 
 namespace mpsv::compare {
-namespace {
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
-  if (at <= t.front()) return v.front();
-  if (at >= t.back()) return v.back();
-  const auto it = std::upper_bound(t.begin(), t.end(), at);
-  const std::size_t k = static_cast<std::size_t>(it - t.begin());
-  const double f = (at - t[k - 1]) / (t[k] - t[k - 1]);
-  return v[k - 1] + f * (v[k] - v[k - 1]);
-}
 
 std::optional<double> toleranceOf(const Scene& s, const std::string& key) {
   auto it = s.tolerances.find(key);
   if (it == s.tolerances.end()) return std::nullopt;
   return it->second;
 }
-
-}  // namespace
 
 RunData readRun(const std::filesystem::path& dir) {
   RunData r;

@@ -70,4 +70,7 @@ Difference relativeDifference(const Table& a, const Table& b, const std::string&
 
 Comparison compareRuns(const Scene& scene, const RunData& mps, const RunData& foam);
 
+// The scene's tolerance of a metric; none where [tolerances] does not set it.
+std::optional<double> toleranceOf(const Scene& scene, const std::string& key);
+
 }  // namespace mpsv::compare

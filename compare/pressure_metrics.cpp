@@ -17,21 +17,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kCutoff = 4.0;  // the kernel's truncation, in sigma
 
-double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
-  if (at <= t.front()) return v.front();
-  if (at >= t.back()) return v.back();
-  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin());
-  if (t[k] == t[k - 1]) return v[k];
-  const double f = (at - t[k - 1]) / (t[k] - t[k - 1]);
-  return v[k - 1] + f * (v[k] - v[k - 1]);
-}
-
-std::optional<double> toleranceOf(const Scene& s, const std::string& key) {
-  auto it = s.tolerances.find(key);
-  if (it == s.tolerances.end()) return std::nullopt;
-  return it->second;
-}
-
 void requireNonDecreasing(const std::vector<double>& T, const std::filesystem::path& file, const char* column) {
   for (std::size_t k = 1; k < T.size(); ++k)
     if (T[k] < T[k - 1])

@@ -1,5 +1,7 @@
 #include "compare/series.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -55,6 +57,15 @@ Table readCsv(const std::filesystem::path& file) {
   }
   if (names.empty()) throw std::runtime_error(fmt::format("{}: no header line", file.string()));
   return table;
+}
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  if (at <= t.front()) return v.front();
+  if (at >= t.back()) return v.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin());
+  if (t[k] == t[k - 1]) return v[k];
+  const double f = (at - t[k - 1]) / (t[k] - t[k - 1]);
+  return v[k - 1] + f * (v[k] - v[k - 1]);
 }
 
 }  // namespace mpsv::compare

@@ -20,4 +20,8 @@ struct Table {
 // file and line on malformed input.
 Table readCsv(const std::filesystem::path& file);
 
+// v(at) by linear interpolation of the samples (t increasing; a repeated time takes the later sample), held
+// constant beyond the ends.
+double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at);
+
 }  // namespace mpsv::compare
