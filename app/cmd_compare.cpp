@@ -35,14 +35,7 @@ struct CompareOptions {
 std::optional<compare::Baseline> readBaseline(const std::string& file, const Scene& scene, const compare::RunData& mps,
                                               const compare::RunData& foam) {
   if (file.empty()) return std::nullopt;
-  std::ifstream in(file);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("--baseline {}: not a JSON file: {}", file, e.what()));
-  }
-  compare::Baseline b = compare::Baseline::fromJson(j, file);
+  compare::Baseline b = compare::Baseline::read(file);
   compare::checkBaselineMatches(b, scene.name, mps, foam, file);
   return b;
 }

@@ -29,15 +29,7 @@ struct HistoryOptions {
 compare::Baseline readPoint(const fs::path& path) {
   if (fs::is_directory(path)) return compare::baselineFromReport(path, path.filename().string());
   if (path.filename() == "metrics.json") return compare::baselineFromReport(path.parent_path(), path.string());
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", path.string()));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
-  }
-  return compare::Baseline::fromJson(j, path);
+  return compare::Baseline::read(path);
 }
 
 int runHistory(const HistoryOptions& o) {

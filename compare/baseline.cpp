@@ -67,6 +67,8 @@ Baseline Baseline::fromJson(const nlohmann::json& j, const std::filesystem::path
   return b;
 }
 
+Baseline Baseline::read(const std::filesystem::path& file) { return fromJson(readJson(file), file); }
+
 std::vector<Quantity> quantitiesOf(const Comparison& comparison, const RunData& mps, const RunData& foam) {
   std::vector<Quantity> out;
   for (const Metric& m : comparison.metrics) out.push_back({m.name, m.code, m.probe, m.value});

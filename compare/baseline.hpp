@@ -33,6 +33,9 @@ struct Baseline {
   nlohmann::json toJson() const;
   // Throws std::runtime_error naming the file and what is missing.
   static Baseline fromJson(const nlohmann::json& j, const std::filesystem::path& file);
+  // A baseline file; throws std::runtime_error naming the file when it cannot be read, is not JSON or not a
+  // baseline.
+  static Baseline read(const std::filesystem::path& file);
 };
 
 // The quantities of a comparison: its metrics and the series summaries of both runs.

@@ -36,22 +36,16 @@ compare::ParticleSample sampleOf(const Simulation& sim) {
   return s;
 }
 
-// One row of pressure.csv: the time and every sensor's reading of the fluid particles' pressure.
-std::string pressureRow(const Simulation& sim) {
+// One row of pressure.csv: the time and every sensor's reading of the fluid particles' pressure, at the positions
+// of the row's sample (the fluid particles in order).
+std::string pressureRow(const Simulation& sim, const compare::ParticleSample& sample) {
   const Particles& p = sim.particles();
   const Scene& scene = sim.scene();
-  std::vector<Vec2> position;
-  std::vector<double> pressure;
-  position.reserve(p.fluidCount());
-  pressure.reserve(p.fluidCount());
-  for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
-    position.push_back({p.x[i], p.y[i]});
-    pressure.push_back(p.p[i]);
-  }
+  const std::vector<double> pressure(p.p.begin() + static_cast<std::ptrdiff_t>(p.firstFluid()), p.p.end());
   const double band = scene.probes.pressure_band * scene.mps.l0;
   std::string row = fmt::format("{:.6f}", sim.time());
   for (const PressureSensor& sensor : scene.probes.pressure)
-    row += fmt::format(",{:.6g}", compare::particleSensorPressure(sensor, position, pressure, band));
+    row += fmt::format(",{:.6g}", compare::particleSensorPressure(sensor, sample.position, pressure, band));
   row += '\n';
   return row;
 }
@@ -194,7 +188,8 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
 
   SeriesAccumulator& acc = progress_state.accumulator;
   auto writeRow = [&] {
-    const auto m = compare::measureParticles(sampleOf(sim), scene.probes);
+    const compare::ParticleSample sample = sampleOf(sim);
+    const auto m = compare::measureParticles(sample, scene.probes);
     const auto& tot = sim.totals();
     const std::string row =
         fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{},{:.4g},{:.4g},{},{},{:.10g}\n",
@@ -207,7 +202,7 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
     progress_state.series_bytes += row.size();
     acc = {};
     if (!sensors) return;
-    const std::string pressure_row = pressureRow(sim);
+    const std::string pressure_row = pressureRow(sim, sample);
     pressure << pressure_row;
     pressure.flush();
     progress_state.pressure_bytes += pressure_row.size();

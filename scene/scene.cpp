@@ -466,15 +466,18 @@ void readReference(TableReader& root, Scene& s) {
   s.reference = ref;
 }
 
+// A [start, end] pair of a table: 0 <= start < end.
+std::pair<double, double> readWindow(TableReader& r, const SettingValues& v, const char* key, const char* expected) {
+  const Vec2 w = v.point(key);
+  if (w.x < 0.0 || w.y <= w.x) r.fail(key, expected, r.find(key));
+  return {w.x, w.y};
+}
+
 void readComparison(TableReader& root, Scene& s) {
   auto r = root.table("comparison", false);
   const SettingValues v = r.read(layout("comparison"));
-  if (v.has("front_window")) {
-    const Vec2 w = v.point("front_window");
-    if (w.x < 0.0 || w.y <= w.x)
-      r.fail("front_window", "a time range [t0, t1] in s with 0 <= t0 < t1", r.find("front_window"));
-    s.comparison.front_window = std::pair{w.x, w.y};
-  }
+  if (v.has("front_window"))
+    s.comparison.front_window = readWindow(r, v, "front_window", "a time range [t0, t1] in s with 0 <= t0 < t1");
   if (r.has("pressure")) {
     auto rp = r.table("pressure");
     const SettingValues p = rp.read(layout("comparison.pressure"));
@@ -482,11 +485,8 @@ void readComparison(TableReader& root, Scene& s) {
     c.height = p.number("height");
     c.filter_width = p.number("filter_width");
     c.impact_level = p.number("impact_level");
-    for (const char* key : {"plateau", "window"}) {
-      const Vec2 w = p.point(key);
-      if (w.x < 0.0 || w.y <= w.x) rp.fail(key, "a window [T0, T1] with 0 <= T0 < T1", rp.find(key));
-      (std::string(key) == "plateau" ? c.plateau : c.window) = std::pair{w.x, w.y};
-    }
+    c.plateau = readWindow(rp, p, "plateau", "a window [T0, T1] with 0 <= T0 < T1");
+    c.window = readWindow(rp, p, "window", "a window [T0, T1] with 0 <= T0 < T1");
     rp.finish();
     s.comparison.pressure = c;
   }
