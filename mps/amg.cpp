@@ -298,6 +298,10 @@ CsrMatrix smoothedProlongation(const CsrView& a, const std::vector<char>& strong
 }  // namespace
 
 void SmoothedAggregationAmg::setup(const CsrView& a_in) {
+  ++builds_;
+  solves_since_build_ = 0;
+  iterations_after_build_ = -1;
+  rebuild_next_ = options_.reuse_solves <= 1;
   levels_.clear();
   level_unknowns_.clear();
   level_nonzeros_.clear();
@@ -346,6 +350,62 @@ void SmoothedAggregationAmg::setup(const CsrView& a_in) {
     coarse_solver_.compute(coarsest_);
     ok_ = coarse_solver_.info() == Eigen::Success;
   }
+}
+
+void SmoothedAggregationAmg::prepare(const CsrView& a, const std::vector<int>& previous_row) {
+  if (startsAfresh() || previous_row.empty() || !ok_ || static_cast<long>(previous_row.size()) != a.rows) {
+    setup(a);
+    return;
+  }
+  refreshFinestLevel(a, previous_row);
+}
+
+void SmoothedAggregationAmg::solved(int iterations) {
+  ++solves_since_build_;
+  if (iterations_after_build_ < 0) iterations_after_build_ = iterations;
+  rebuild_next_ = solves_since_build_ >= options_.reuse_solves ||
+                  iterations > options_.rebuild_growth * std::max(iterations_after_build_, 1);
+}
+
+// The coarse levels stay those of the matrix they were built for: the coarse correction P C P^T with the
+// earlier levels' cycle C (SPD on its own levels) is SPD for any P, and the Jacobi sweeps around it, weighted from
+// the new matrix's Gershgorin bound, converge on it, so the cycle stays a valid CG preconditioner. A new unknown
+// gets an empty prolongator row: the smoother alone corrects it.
+void SmoothedAggregationAmg::refreshFinestLevel(const CsrView& a, const std::vector<int>& previous_row) {
+  Level& top = levels_.front();
+  const Eigen::VectorXd diag = diagonalOf(a);
+  if (!(diag.minCoeff() > 0.0)) {
+    setup(a);  // reports the breakdown
+    return;
+  }
+  ++reuses_;
+  fine_ = a;
+  top.omega_over_diag = (options_.smoother_weight / gershgorinBound(a, diag)) * diag.cwiseInverse();
+  const CsrMatrix& old = top.prolongation;
+  CsrMatrix carried;
+  carried.rows = a.rows;
+  carried.cols = old.cols;
+  carried.outer.assign(a.rows + 1, 0);
+  for (long r = 0; r < a.rows; ++r) {
+    const int from = previous_row[r];
+    const bool kept = from >= 0 && from < old.rows;
+    carried.outer[r + 1] = carried.outer[r] + (kept ? old.outer[from + 1] - old.outer[from] : 0);
+  }
+  carried.inner.resize(carried.outer[a.rows]);
+  carried.value.resize(carried.outer[a.rows]);
+  const long rows = a.rows;
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    const int count = carried.outer[r + 1] - carried.outer[r];
+    if (count == 0) continue;
+    const int from = previous_row[r];
+    std::copy_n(old.inner.begin() + old.outer[from], count, carried.inner.begin() + carried.outer[r]);
+    std::copy_n(old.value.begin() + old.outer[from], count, carried.value.begin() + carried.outer[r]);
+  }
+  top.prolongation = std::move(carried);
+  top.restriction = transposeOf(top.prolongation);
+  level_unknowns_.front() = a.rows;
+  level_nonzeros_.front() = a.nonZeros();
 }
 
 void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
@@ -429,12 +489,17 @@ double SmoothedAggregationAmg::operatorComplexity() const {
 
 std::string SmoothedAggregationAmg::describe() const {
   return fmt::format(
-      "smoothed-aggregation AMG {} (strength {}, {} damped-Jacobi sweep{} each side, exact below {} unknowns)",
+      "smoothed-aggregation AMG {} (strength {}, {} damped-Jacobi sweep{} each side, exact below {} unknowns{})",
       options_.cycle_index == 1   ? "V-cycle"
       : options_.cycle_index == 2 ? "W-cycle"
                                   : fmt::format("{}-cycle", options_.cycle_index),
       options_.strength, options_.smoothing_sweeps, options_.smoothing_sweeps == 1 ? "" : "s",
-      options_.coarsest_unknowns);
+      options_.coarsest_unknowns,
+      options_.reuse_solves <= 1
+          ? ""
+          : fmt::format("; a hierarchy serves up to {} solves, rebuilt once the CG iterations exceed {} times those "
+                        "after its build",
+                        options_.reuse_solves, options_.rebuild_growth));
 }
 
 }  // namespace mpsv::mps

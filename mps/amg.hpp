@@ -31,6 +31,13 @@ struct AmgOptions {
   // neighbours, so a level is 10 to 20 times smaller than the one above it), and one cycle leaves much of the
   // coarse error; the W-cycle needs fewer CG iterations and less time per solve (docs/results.md).
   int cycle_index = 2;
+  // Reuse of the hierarchy across solves: built for one matrix, it serves at most `reuse_solves` solves (1: a new
+  // hierarchy for every solve); for each later matrix only the finest level is refreshed (its Jacobi weights from
+  // the new matrix, the prolongator's rows carried over to the new set of unknowns), which keeps the cycle SPD. It is
+  // rebuilt sooner once a solve takes more than `rebuild_growth` times the CG iterations of the first solve after
+  // the last build.
+  int reuse_solves = 1;
+  double rebuild_growth = 2.0;
 };
 
 class SmoothedAggregationAmg : public Preconditioner {
@@ -38,10 +45,16 @@ class SmoothedAggregationAmg : public Preconditioner {
   explicit SmoothedAggregationAmg(AmgOptions options = {}) : options_(options) {}
 
   void setup(const CsrView& a) override;
+  void prepare(const CsrView& a, const std::vector<int>& previous_row) override;
+  void solved(int iterations) override;
+  bool startsAfresh() const override { return rebuild_next_ || levels_.empty(); }
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
   bool ok() const override { return ok_; }
   std::string describe() const override;
 
+  // Hierarchies built, and solves that reused one, since construction.
+  long builds() const override { return builds_; }
+  long reuses() const { return reuses_; }
   int levels() const { return static_cast<int>(levels_.size()) + 1; }
   // Sum of the nonzeros of every level's matrix over the finest level's.
   double operatorComplexity() const;
@@ -58,6 +71,8 @@ class SmoothedAggregationAmg : public Preconditioner {
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   // x ~ A_l^-1 b by cycle_index cycles of level l (x from 0; one cycle on the coarsest level, which is exact).
   void coarseCorrection(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // The hierarchy of an earlier matrix for the new matrix `a` (see AmgOptions::reuse_solves).
+  void refreshFinestLevel(const CsrView& a, const std::vector<int>& previous_row);
   CsrView matrixAt(std::size_t level) const { return level == 0 ? fine_ : levels_[level].a.view(); }
 
   AmgOptions options_;
@@ -67,6 +82,9 @@ class SmoothedAggregationAmg : public Preconditioner {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_solver_;
   std::vector<long> level_unknowns_, level_nonzeros_;
   bool ok_ = true;
+  bool rebuild_next_ = true;
+  int solves_since_build_ = 0, iterations_after_build_ = -1;
+  long builds_ = 0, reuses_ = 0;
 };
 
 }  // namespace mpsv::mps

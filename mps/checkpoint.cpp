@@ -13,7 +13,7 @@ namespace {
 // a checkpoint resumes on the machine (and build) that wrote it, which is what an interrupted run needs.
 constexpr char kMagic[8] = {'M', 'P', 'S', 'V', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrderProbe = 0x01020304;
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 class Writer {
  public:
@@ -99,13 +99,14 @@ void getParticles(Reader& r, Particles& p) {
 
 void putTotals(Writer& w, const Totals& t) {
   w.put(t.steps), w.put(t.lost_water), w.put(t.lost_sand), w.put(t.wall_crossings), w.put(t.ppe_iterations);
-  w.put(t.max_ppe_iterations), w.put(t.ppe_failures);
+  w.put(t.max_ppe_iterations), w.put(t.ppe_failures), w.put(t.ppe_preconditioner_builds);
 }
 
 void getTotals(Reader& r, Totals& t) {
   t.steps = r.get<long>(), t.lost_water = r.get<long>(), t.lost_sand = r.get<long>();
   t.wall_crossings = r.get<long>(), t.ppe_iterations = r.get<long>();
   t.max_ppe_iterations = r.get<int>(), t.ppe_failures = r.get<long>();
+  t.ppe_preconditioner_builds = r.get<long>();
 }
 
 // FNV-1a, 64 bit.

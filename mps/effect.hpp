@@ -39,6 +39,7 @@ struct StepStats {
   double ppe_residual = 0.0;
   bool ppe_converged = true;
   int ppe_unknowns = 0;
+  bool ppe_preconditioner_built = false;  // from scratch, not kept from an earlier step
   int surface_particles = 0;
   int collisions = 0;
   int lost_water = 0;  // fluid removed this step, by material
@@ -76,6 +77,9 @@ class Effect {
   // One line for `mpsverify explain`: the model and its settings.
   virtual std::string describe() const = 0;
   virtual nlohmann::json settings() const { return nlohmann::json::object(); }
+  // True while the effect keeps something of this step for the next one (beyond the particles): a checkpoint
+  // taken then would not resume bit for bit, so a run stops only where no effect does (SimulationState).
+  virtual bool carriesState() const { return false; }
   // Wall time of the effect's own parts, in seconds (for run.json), where it has parts worth timing.
   virtual nlohmann::json timings() const { return nlohmann::json::object(); }
 

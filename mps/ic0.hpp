@@ -19,7 +19,11 @@ class ZeroFillIncompleteCholesky : public Preconditioner {
  public:
   explicit ZeroFillIncompleteCholesky(int blocks = 1) : blocks_(blocks < 1 ? 1 : blocks) {}
 
-  void setup(const CsrView& a) override { factorise(a.rows, a.outer, a.inner, a.value); }
+  void setup(const CsrView& a) override {
+    ++builds_;
+    factorise(a.rows, a.outer, a.inner, a.value);
+  }
+  long builds() const override { return builds_; }
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
     z = r;
     apply(z);
@@ -47,6 +51,7 @@ class ZeroFillIncompleteCholesky : public Preconditioner {
   std::vector<double> diag_;  // L_ii
   bool ok_ = true;
   int shifts_ = 0;
+  long builds_ = 0;
 };
 
 }  // namespace mpsv::mps

@@ -146,6 +146,23 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
   }
 }
 
+// previous_row_[r]: the row that unknown r's particle had in the last solve (-1: none), found by particle id so that
+// removed particles do not shift it; empty when no row continues one of the last solve.
+void PressurePoisson::mapRowsToLastSolve(const Particles& p) {
+  const auto m = particle_of_.size();
+  previous_row_.assign(m, -1);
+  for (std::size_t r = 0; r < m; ++r) {
+    const std::int64_t id = p.id[particle_of_[r]];
+    if (id >= 0 && static_cast<std::size_t>(id) < row_of_id_.size()) previous_row_[r] = row_of_id_[id];
+  }
+  if (std::all_of(previous_row_.begin(), previous_row_.end(), [](int r) { return r < 0; })) previous_row_.clear();
+  std::int64_t max_id = -1;
+  for (const int i : particle_of_) max_id = std::max(max_id, p.id[i]);
+  row_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  for (std::size_t r = 0; r < m; ++r)
+    if (p.id[particle_of_[r]] >= 0) row_of_id_[p.id[particle_of_[r]]] = static_cast<int>(r);
+}
+
 PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const KernelSet& k, double dt,
                                  const std::vector<double>& source, const PpeSettings& s) {
   using Clock = std::chrono::steady_clock;
@@ -159,12 +176,16 @@ PpeResult PressurePoisson::solve(Particles& p, const NeighbourList& nl, const Ke
   result.unknowns = static_cast<int>(particle_of_.size());
   if (result.unknowns > 0) {
     Preconditioner& preconditioner = s.preconditioner ? *s.preconditioner : default_preconditioner_;
-    preconditioner.setup(matrix_);
+    mapRowsToLastSolve(p);
+    const long builds_before = preconditioner.builds();
+    preconditioner.prepare(matrix_, previous_row_);
+    result.preconditioner_built = preconditioner.builds() > builds_before;
     const auto t2 = Clock::now();
     const CgResult cg =
         preconditionedConjugateGradient(matrix_, preconditioner, rhs_, solution_, s.tolerance, s.max_iterations);
     result.preconditioner_seconds = seconds(t1, t2);
     result.cg_seconds = seconds(t2, Clock::now());
+    preconditioner.solved(cg.iterations);
     result.iterations = cg.iterations;
     result.residual = cg.residual;
     result.converged = cg.converged && preconditioner.ok();

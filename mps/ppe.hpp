@@ -37,7 +37,7 @@ struct PpeSettings {
   // The Laplacian pair coefficient ([mps.laplacian] scheme, mps/laplacian_model.hpp). Null: the standard
   // (2d/(lambda n0)) w of the kernel set.
   const LaplacianModel* laplacian = nullptr;
-  // The CG preconditioner ([mps.preconditioner] scheme, mps/preconditioner.hpp), rebuilt for every solve. Null: the
+  // The CG preconditioner ([mps.preconditioner] scheme, mps/preconditioner.hpp), prepared for every solve. Null: the
   // solver's own zero-fill incomplete Cholesky with 2 blocks (the classic ICCG up to the block cut).
   Preconditioner* preconditioner = nullptr;
   // Where p = 0 sits ([mps.surface_condition] scheme, mps/surface_condition.hpp). Null: at the surface particles'
@@ -53,6 +53,7 @@ struct PpeResult {
   double assemble_seconds = 0.0;
   double preconditioner_seconds = 0.0;  // preconditioner setup (factorisation or multigrid hierarchy)
   double cg_seconds = 0.0;
+  bool preconditioner_built = false;  // from scratch for this solve (else kept from earlier ones)
 };
 
 class PressurePoisson {
@@ -71,11 +72,13 @@ class PressurePoisson {
  private:
   void assemble(const Particles& particles, const NeighbourList& nl, const KernelSet& kernel, double dt,
                 const std::vector<double>& source, const PpeSettings& settings);
+  void mapRowsToLastSolve(const Particles& particles);
   void fillSurface(Particles& particles, const NeighbourList& nl, const KernelSet& kernel,
                    const PpeSettings& settings) const;
 
   std::vector<int> unknown_of_;  // particle -> unknown, -1 if none
   std::vector<int> particle_of_;
+  std::vector<int> previous_row_, row_of_id_;  // the preconditioner's map onto the unknowns of the last solve
   CsrMatrix matrix_;
   std::vector<std::uint8_t> shared_row_;        // per unknown: its row took the surface condition's shares
   std::vector<int> row_bound_, bounded_inner_;  // assembly buffers, reused between steps

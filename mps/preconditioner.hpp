@@ -2,12 +2,14 @@
 // "ic0", the zero-fill incomplete Cholesky of the classic ICCG (mps/ic0.hpp), and "amg" (the default), a
 // smoothed-aggregation algebraic multigrid W-cycle (mps/amg.hpp) whose CG iteration count hardly grows with the
 // particle count.
-// A preconditioner is rebuilt for every solve (the matrix changes every step) and must be symmetric positive
-// definite and deterministic: the same for any number of threads.
+// A preconditioner must be symmetric positive definite and deterministic (the same for any number of threads). The
+// matrix changes every step; a preconditioner may keep part of what it built for an earlier step's matrix as long
+// as it stays SPD for the new one (any fixed SPD preconditioner is valid for CG; only the iteration count suffers).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "mps/csr.hpp"
 #include "mps/scheme_registry.hpp"
@@ -20,6 +22,19 @@ class Preconditioner {
   // `a`: symmetric, both triangles stored, columns in any order within a row. Its storage must stay valid until
   // the next setup: a preconditioner may read it in apply (the multigrid's finest level is `a` itself).
   virtual void setup(const CsrView& a) = 0;
+  // Prepares the solve with `a`, whose row r continues row previous_row[r] of the matrix of the last prepare (-1: a
+  // new unknown), or starts afresh when previous_row is empty. The default builds from scratch (setup).
+  virtual void prepare(const CsrView& a, const std::vector<int>& previous_row) {
+    (void)previous_row;
+    setup(a);
+  }
+  // The CG iteration count of the solve just done (the measure of a reuse rule).
+  virtual void solved(int iterations) { (void)iterations; }
+  // True when the next prepare builds from scratch whatever it is given: nothing of the earlier steps' matrices is
+  // carried into the next step (a checkpoint taken now resumes bit for bit).
+  virtual bool startsAfresh() const { return true; }
+  // Setups since construction (a preconditioner that reuses nothing is set up once per solve).
+  virtual long builds() const = 0;
   // z = M^-1 r. Not thread-safe: it may use the preconditioner's own work space.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
   // False when the last setup broke down (the solve then reports non-convergence).

@@ -109,7 +109,8 @@ nlohmann::json runRecord(const Simulation& sim, double wall, const std::string& 
       {"wall_crossings", tot.wall_crossings},
       {"ppe",
        {{"mean_iterations", tot.steps ? static_cast<double>(tot.ppe_iterations) / tot.steps : 0.0},
-        {"max_iterations", tot.max_ppe_iterations}}},
+        {"max_iterations", tot.max_ppe_iterations},
+        {"preconditioner_builds", tot.ppe_preconditioner_builds}}},
       {"stage_seconds", stage_times},
       {"status", status},
       {"resumes", resumes},
@@ -250,7 +251,9 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
         acc.dt = st.dt;
         if (options.progress)
           progress.update(sim.time(), sim.totals().steps, fmt::format("{} particles", p.fluidCount()));
-        if (options.stop != nullptr && *options.stop != 0) {
+        // A stop waits for a step after which no effect carries anything over (at most a few steps), so that the
+        // checkpoint resumes bit for bit.
+        if (options.stop != nullptr && *options.stop != 0 && sim.resumable()) {
           stop_signal = *options.stop;
           break;
         }

@@ -102,6 +102,10 @@ void Simulation::ensureNeighbours() {
   ++neighbour_builds_;
 }
 
+bool Simulation::resumable() const {
+  return std::none_of(pipeline_.begin(), pipeline_.end(), [](const auto& e) { return e->carriesState(); });
+}
+
 SimulationState Simulation::saveState() const {
   return {particles_, time_, totals_, times_, neighbour_builds_, x_built_, y_built_, neighbours_};
 }
@@ -298,6 +302,7 @@ StepStats Simulation::step(double dt_limit) {
   totals_.lost_water += stats.lost_water;
   totals_.lost_sand += stats.lost_sand;
   totals_.ppe_iterations += stats.ppe_iterations;
+  totals_.ppe_preconditioner_builds += stats.ppe_preconditioner_built;
   totals_.max_ppe_iterations = std::max(totals_.max_ppe_iterations, stats.ppe_iterations);
   return stats;
 }

@@ -32,12 +32,14 @@ struct Totals {
   long ppe_iterations = 0;
   int max_ppe_iterations = 0;
   long ppe_failures = 0;
+  long ppe_preconditioner_builds = 0;
 };
 
 // Everything a step reads from earlier steps, for checkpoints (mps/checkpoint.hpp): restored into a Simulation
-// of the same scene, the following steps are bitwise those of the uninterrupted run. The effects carry no state
-// of their own between steps (their members are settings, scratch buffers and timings); the PPE's warm start
-// is the pressure in the particles. An effect that comes to carry state must add it here.
+// of the same scene, the following steps are bitwise those of the uninterrupted run. The PPE's warm start is the
+// pressure in the particles. What an effect keeps from step to step (the multigrid hierarchy the pressure solve
+// reuses) is not saved: a state is taken only where no effect carries anything into the next step
+// (Simulation::resumable, Effect::carriesState).
 struct SimulationState {
   Particles particles;
   double time = 0.0;
@@ -83,6 +85,8 @@ class Simulation {
   long neighbourBuilds() const { return neighbour_builds_; }
   double kineticEnergy() const;  // per unit width, J/m
 
+  // True where no effect carries anything into the next step: a state saved now resumes bit for bit.
+  bool resumable() const;
   SimulationState saveState() const;
   // Throws std::invalid_argument when the state does not fit this scene's particles.
   void restoreState(SimulationState state);

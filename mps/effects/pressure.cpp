@@ -66,6 +66,7 @@ class Pressure final : public Effect {
     assemble_s_ += r.assemble_seconds;
     preconditioner_s_ += r.preconditioner_seconds;
     cg_s_ += r.cg_seconds;
+    ctx.stats.ppe_preconditioner_built = r.preconditioner_built;
     for (double& v : p.p) v = std::max(v, 0.0);
 
     const auto n = static_cast<long>(p.size());
@@ -97,6 +98,8 @@ class Pressure final : public Effect {
       p.y[i] = to.y;
     }
   }
+
+  bool carriesState() const override { return !preconditioner_->startsAfresh(); }
 
   nlohmann::json timings() const override {
     return {{"ppe_assembly", assemble_s_}, {"ppe_preconditioner", preconditioner_s_}, {"ppe_cg", cg_s_}};

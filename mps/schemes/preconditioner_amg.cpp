@@ -1,13 +1,31 @@
-// "amg" (the default preconditioner): the smoothed-aggregation algebraic multigrid W-cycle (mps/amg.hpp) with its
-// default options.
+// "amg" (the default preconditioner): the smoothed-aggregation algebraic multigrid W-cycle (mps/amg.hpp); the scene
+// sets how long a hierarchy is reused ([mps.preconditioner.amg]).
 #include "mps/amg.hpp"
 
 namespace mpsv::mps {
 namespace {
 
+AmgOptions sceneOptions(const SettingValues& v) {
+  AmgOptions o;
+  o.reuse_solves = static_cast<int>(v.integer("reuse_solves"));
+  o.rebuild_growth = v.number("rebuild_growth");
+  return o;
+}
+
 class SceneAmg final : public SmoothedAggregationAmg {
  public:
-  explicit SceneAmg(const Scene&) {}
+  SceneAmg(const Scene&, const SettingValues& v) : SmoothedAggregationAmg(sceneOptions(v)) {}
+  static std::vector<SettingSpec> declaredSettings() {
+    return {SettingSpec::integer("reuse_solves",
+                                 "the most pressure solves one multigrid hierarchy serves (1: rebuilt every solve)")
+                .range(1, 1000)
+                .byDefault(std::int64_t{16}),
+            SettingSpec::number("rebuild_growth",
+                                "rebuild the hierarchy sooner once a solve takes more than this many times the CG "
+                                "iterations of the first solve after its build")
+                .range(1.0, 100.0)
+                .byDefault(2.0)};
+  }
 };
 
 }  // namespace

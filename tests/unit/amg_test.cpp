@@ -1,6 +1,6 @@
 // The smoothed-aggregation AMG preconditioner (mps/amg.hpp): CG iterations that do not grow with the number of
-// unknowns (where the incomplete Cholesky's do), a symmetric positive definite cycle (what CG needs), a PPE solve
-// equal to a direct one, and the same bits with one or two threads.
+// unknowns (where the incomplete Cholesky's do), a symmetric positive definite cycle (what CG needs), also when a
+// hierarchy is kept for a later matrix, a PPE solve equal to a direct one, and the same bits with one or two threads.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -169,6 +169,77 @@ TEST(SmoothedAggregationAmg, SolveIsTheSameBitForBitWithOneOrTwoThreads) {
   ASSERT_TRUE(r1.converged && r2.converged);
   EXPECT_EQ(r1.iterations, r2.iterations);
   for (std::size_t i = 0; i < s1.p.size(); ++i) EXPECT_EQ(s1.p.p[i], s2.p.p[i]) << i;
+}
+
+TEST(SmoothedAggregationAmg, AHierarchyKeptForAMovedSystemStaysAnSpdPreconditionerOfTheNewMatrix) {
+  // Solve once, then move every particle (up to 0.1 l0) and put a further ring on the free surface, so that the
+  // new matrix has other entries and fewer unknowns: the kept hierarchy, mapped onto the new unknowns by particle,
+  // still gives a symmetric positive definite cycle and the direct solution; after reuse_solves solves it is built
+  // again.
+  MpsSystem system(30);
+  AmgOptions options;
+  options.reuse_solves = 3;
+  options.rebuild_growth = 100.0;
+  SmoothedAggregationAmg amg(options);
+  PressurePoisson ppe;
+  ASSERT_TRUE(system.solve(amg, ppe).converged);
+  EXPECT_EQ(amg.builds(), 1);
+  EXPECT_FALSE(amg.startsAfresh());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.001, 0.001);
+  for (std::size_t i = 0; i < system.p.size(); ++i) {
+    system.p.x[i] += jitter(rng);
+    system.p.y[i] += jitter(rng);
+  }
+  buildNeighbours(system.p, system.k.re_lap, system.nl);
+  numberDensity(system.p, system.nl, system.k.re_n, system.p.n);
+  const double edge = (30 - 1.5) * 0.0098;
+  for (std::size_t i = 0; i < system.p.size(); ++i) {
+    system.p.surface[i] = std::abs(system.p.x[i]) > edge || std::abs(system.p.y[i]) > edge;
+    system.source[i] = 0.2 * 1000.0 * (system.p.n[i] - system.k.n0) / (system.k.n0 * 1e-8);
+  }
+  PpeSettings s;
+  s.preconditioner = &amg;
+  s.tolerance = 1e-10;
+  const PpeResult moved = ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s);
+  ASSERT_TRUE(moved.converged);
+  EXPECT_FALSE(moved.preconditioner_built);
+  EXPECT_EQ(amg.builds(), 1);
+  EXPECT_EQ(amg.reuses(), 1);
+  Eigen::VectorXd p(moved.unknowns);
+  for (std::size_t i = 0; i < system.p.size(); ++i)
+    if (ppe.unknownOf()[i] >= 0) p[ppe.unknownOf()[i]] = system.p.p[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(ppe.matrix());
+  const Eigen::VectorXd exact = direct.solve(ppe.rhs());
+  EXPECT_LT((exact - p).norm() / exact.norm(), 1e-8);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd u(moved.unknowns), v(moved.unknowns), mu, mv;
+    for (Eigen::Index i = 0; i < u.size(); ++i) {
+      u[i] = g(rng);
+      v[i] = g(rng);
+    }
+    amg.apply(u, mu);
+    amg.apply(v, mv);
+    EXPECT_NEAR(v.dot(mu), u.dot(mv), 1e-10 * mu.norm() * v.norm());
+    EXPECT_GT(u.dot(mu), 0.0);
+  }
+  EXPECT_FALSE(ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s).preconditioner_built);
+  EXPECT_TRUE(amg.startsAfresh()) << "three solves served: the next builds anew";
+  EXPECT_TRUE(ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s).preconditioner_built);
+  EXPECT_EQ(amg.builds(), 2);
+}
+
+TEST(SmoothedAggregationAmg, AHierarchyIsNotKeptForASystemOfOtherParticles) {
+  // A new pressure solve (no earlier unknowns to continue) builds its own hierarchy even while reuse is allowed.
+  AmgOptions options;
+  options.reuse_solves = 10;
+  SmoothedAggregationAmg amg(options);
+  MpsSystem small(15), large(25);
+  PressurePoisson first, second;
+  ASSERT_TRUE(small.solve(amg, first).converged);
+  ASSERT_TRUE(large.solve(amg, second).preconditioner_built);
+  EXPECT_EQ(amg.builds(), 2);
 }
 
 TEST(PreconditionerChoice, TheSceneNamesItAndAnUnknownNameIsRejectedWithTheChoices) {

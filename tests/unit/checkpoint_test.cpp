@@ -34,6 +34,10 @@ TEST(Checkpoint, RestoredStateContinuesBitForBit) {
   const auto fingerprint = mps::runFingerprint(first);
   EXPECT_EQ(fingerprint, mps::runFingerprint(second));
   stepTo(first, 120);  // into the collapse: neighbour lists reused across steps, pressures warm
+  // Then to the next step after which the pressure solve keeps no multigrid hierarchy (a run stops only there).
+  while (!first.resumable()) stepTo(first, first.totals().steps + 1);
+  const long saved_at = first.totals().steps;
+  EXPECT_LE(saved_at, 120 + 16) << "a hierarchy serves at most mps.preconditioner.amg.reuse_solves solves";
   mps::RunProgress progress;
   progress.next_row = 7;
   progress.snapshots = {{0.0, "snapshots/particles_00000.vtu"}};
@@ -44,7 +48,7 @@ TEST(Checkpoint, RestoredStateContinuesBitForBit) {
   ASSERT_EQ(read.progress.snapshots.size(), 1u);
   EXPECT_EQ(read.progress.snapshots[0].second, "snapshots/particles_00000.vtu");
   second.restoreState(read.state);
-  EXPECT_EQ(second.totals().steps, 120);
+  EXPECT_EQ(second.totals().steps, saved_at);
   EXPECT_EQ(second.neighbourBuilds(), first.neighbourBuilds());
 
   stepTo(whole, 240);
