@@ -9,6 +9,11 @@
 namespace mpsv::mps {
 namespace {
 
+// Below this many matrix entries a sweep takes a few microseconds, about what starting and joining a team costs: the
+// coarse levels of the cycle run on one thread (each row is computed the same way, so the result does not change).
+constexpr long kEntriesWorthThreads = 32768;
+bool worthThreads(long entries) { return entries >= kEntriesWorthThreads; }
+
 // y = M x, one row per iteration: parallel and, row by row, in a fixed order.
 void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
   const int* outer = m.outer;
@@ -16,7 +21,7 @@ void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
   const double* value = m.value;
   const long rows = m.rows;
   y.resize(rows);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(m.nonZeros()))
   for (long r = 0; r < rows; ++r) {
     double s = 0.0;
     for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
@@ -31,7 +36,7 @@ void residualOf(const CsrView& a, const Eigen::VectorXd& b, const Eigen::VectorX
   const double* value = a.value;
   const long rows = a.rows;
   residual.resize(rows);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
   for (long r = 0; r < rows; ++r) {
     double s = b[r];
     for (int p = outer[r]; p < outer[r + 1]; ++p) s -= value[p] * x[inner[p]];
@@ -427,7 +432,7 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   level.residual.resize(n);
   level.swept.resize(n);
   // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
   for (long i = 0; i < n; ++i) {
     double s = b[i];
     for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * (w[inner[p]] * b[inner[p]]);
@@ -438,7 +443,7 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   auto sweep = [&] {
     const double* xs = x.data();
     double* out = level.swept.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
     for (long i = 0; i < n; ++i) {
       double s = b[i];
       for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * xs[inner[p]];
@@ -455,7 +460,7 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   {  // x += P e, the coarse correction
     const CsrMatrix& pm = level.prolongation;
     const double* e = level.coarse_x.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(pm.nonZeros()))
     for (long i = 0; i < n; ++i) {
       double s = 0.0;
       for (int p = pm.outer[i]; p < pm.outer[i + 1]; ++p) s += pm.value[p] * e[pm.inner[p]];

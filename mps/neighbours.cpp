@@ -6,14 +6,19 @@
 namespace mpsv::mps {
 namespace {
 
+// Particles sorted by cell (a counting sort, stable in particle index) with their positions copied in that order,
+// so that the candidates of a particle, the three cells of each of three grid rows, are three contiguous runs of
+// the copied arrays: the distance tests stream through memory and vectorise. The candidates come cell by cell, row
+// by row, in particle order within a cell, the same order whatever the thread count.
 struct CellGrid {
   double x0 = 0, y0 = 0, h = 1;
   int nx = 1, ny = 1;
   std::vector<int> cell_start;  // particles of cell c: order[cell_start[c] .. cell_start[c+1])
   std::vector<int> order;
+  std::vector<double> x, y;  // positions of order[k]
 
-  int cellX(double x) const { return std::clamp(static_cast<int>((x - x0) / h), 0, nx - 1); }
-  int cellY(double y) const { return std::clamp(static_cast<int>((y - y0) / h), 0, ny - 1); }
+  int cellX(double px) const { return std::clamp(static_cast<int>((px - x0) / h), 0, nx - 1); }
+  int cellY(double py) const { return std::clamp(static_cast<int>((py - y0) / h), 0, ny - 1); }
 
   void build(const Particles& p, double cutoff) {
     const std::size_t n = p.size();
@@ -32,19 +37,37 @@ struct CellGrid {
     }
     for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
     order.resize(n);
+    x.resize(n);
+    y.resize(n);
     std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<int>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int k = fill[cell_of[i]]++;
+      order[k] = static_cast<int>(i);
+      x[k] = p.x[i];
+      y[k] = p.y[i];
+    }
+  }
+
+  // The runs [begin, end) of sorted candidates around (px, py): one per grid row of the 3 x 3 block.
+  template <class Run>
+  void forEachRun(double px, double py, Run&& run) const {
+    const int cx = cellX(px), cy = cellY(py);
+    const int x_lo = std::max(0, cx - 1), x_hi = std::min(nx - 1, cx + 1);
+    for (int yy = std::max(0, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy)
+      run(cell_start[yy * nx + x_lo], cell_start[yy * nx + x_hi + 1]);
   }
 };
 
-template <class Visit>
-void forEachCandidate(const CellGrid& g, const Particles& p, std::size_t i, Visit&& visit) {
-  const int cx = g.cellX(p.x[i]), cy = g.cellY(p.y[i]);
-  for (int yy = std::max(0, cy - 1); yy <= std::min(g.ny - 1, cy + 1); ++yy)
-    for (int xx = std::max(0, cx - 1); xx <= std::min(g.nx - 1, cx + 1); ++xx) {
-      const int c = yy * g.nx + xx;
-      for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) visit(g.order[k]);
-    }
+// How many of the points k in [begin, end) lie closer than sqrt(c2) to (xi, yi); a plain loop that vectorises.
+int countWithin(const double* __restrict x, const double* __restrict y, int begin, int end, double xi, double yi,
+                double c2) {
+  int count = 0;
+#pragma omp simd reduction(+ : count)
+  for (int k = begin; k < end; ++k) {
+    const double dx = x[k] - xi, dy = y[k] - yi;
+    count += dx * dx + dy * dy < c2 ? 1 : 0;
+  }
+  return count;
 }
 
 }  // namespace
@@ -67,13 +90,10 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (p.kind[i] == Kind::Dummy) continue;
+    const double xi = p.x[i], yi = p.y[i];
     int count = 0;
-    forEachCandidate(grid, p, i, [&](int j) {
-      if (static_cast<std::size_t>(j) == i) return;
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      if (dx * dx + dy * dy < c2) ++count;
-    });
-    out.start[i + 1] = count;
+    grid.forEachRun(xi, yi, [&](int begin, int end) { count += countWithin(grid.x.data(), grid.y.data(), begin, end, xi, yi, c2); });
+    out.start[i + 1] = std::max(0, count - 1);  // less the particle itself, at distance 0
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.pairs.resize(static_cast<std::size_t>(out.start[n]));
@@ -81,14 +101,16 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (p.kind[i] == Kind::Dummy) continue;
-    int k = out.start[i];
-    forEachCandidate(grid, p, i, [&](int j) {
-      if (static_cast<std::size_t>(j) == i) return;
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 < c2) out.pairs[k++] = {j, dx, dy, std::sqrt(r2)};
+    const double xi = p.x[i], yi = p.y[i];
+    Neighbour* next = out.pairs.data() + out.start[i];
+    grid.forEachRun(xi, yi, [&](int begin, int end) {
+      for (int k = begin; k < end; ++k) {
+        const double dx = grid.x[k] - xi, dy = grid.y[k] - yi;
+        const double r2 = dx * dx + dy * dy;
+        const int j = grid.order[k];
+        if (r2 < c2 && j != static_cast<int>(i)) *next++ = {j, dx, dy, std::sqrt(r2)};
+      }
     });
-    (void)k;  // the traversal order is fixed by the grid, so sums do not depend on the thread count
   }
 }
 
@@ -101,6 +123,33 @@ void refreshGeometry(const Particles& p, NeighbourList& list) {
       nb.dx = p.x[nb.j] - p.x[il];
       nb.dy = p.y[nb.j] - p.y[il];
       nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
+    }
+  }
+}
+
+void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vector<int>& moved) {
+  // Each moved particle costs a scan of its neighbours' rows: beyond a small share of the particles the full
+  // refresh is cheaper.
+  if (moved.size() * 16 > p.size()) {
+    refreshGeometry(p, list);
+    return;
+  }
+  auto update = [&](Neighbour& nb, std::size_t i) {
+    nb.dx = p.x[nb.j] - p.x[i];
+    nb.dy = p.y[nb.j] - p.y[i];
+    nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
+  };
+  for (const int m : moved) {
+    if (static_cast<std::size_t>(m) + 1 >= list.start.size()) continue;
+    for (int k = list.start[m]; k < list.start[m + 1]; ++k) {
+      Neighbour& nb = list.pairs[k];
+      update(nb, static_cast<std::size_t>(m));
+      const int i = nb.j;  // the same pair in i's row (none when i is a dummy, which has no row)
+      for (int q = list.start[i]; q < list.start[i + 1]; ++q)
+        if (list.pairs[q].j == m) {
+          update(list.pairs[q], static_cast<std::size_t>(i));
+          break;
+        }
     }
   }
 }

@@ -38,6 +38,10 @@ void buildNeighbours(const Particles& particles, double cutoff, NeighbourList& o
 // Same pairs, geometry recomputed from the current positions (after a small displacement such as a collision).
 void refreshGeometry(const Particles& particles, NeighbourList& list);
 
+// refreshGeometry where only the particles `moved` have moved since the geometry was last right: the pairs of
+// those particles, found from their own rows (the list is symmetric), the same values the full refresh gives.
+void refreshGeometryOf(const Particles& particles, NeighbourList& list, const std::vector<int>& moved);
+
 // Reference implementation for tests: all pairs, O(N^2).
 void buildNeighboursBruteForce(const Particles& particles, double cutoff, NeighbourList& out);
 

@@ -243,14 +243,23 @@ StepStats Simulation::step(double dt_limit) {
   if (needs_predicted_state_) {
     checkReach("the predictor", dt);  // before the neighbour grid is sized by the particles
     ensureNeighbours();
-    bool moved = false;
+    const bool corrections = e < pipeline_.size() && pipeline_[e]->stage() == Stage::Correction;
+    if (corrections) {
+      x_predicted_.assign(p.x.begin(), p.x.end());
+      y_predicted_.assign(p.y.begin(), p.y.end());
+    }
     for (; e < pipeline_.size() && pipeline_[e]->stage() == Stage::Correction; ++e) {
       Stopwatch sw(times_.effects[e]);
       pipeline_[e]->apply(ctx);
-      moved = true;
     }
     Stopwatch sw(times_.number_density);
-    if (moved) refreshGeometry(p, neighbours_);
+    if (corrections) {
+      // Corrections move a few particles (collisions, wall contact): only their pairs need new geometry.
+      moved_.clear();
+      for (std::size_t i = first; i < n; ++i)
+        if (p.x[i] != x_predicted_[i] || p.y[i] != y_predicted_[i]) moved_.push_back(static_cast<int>(i));
+      refreshGeometryOf(p, neighbours_, moved_);
+    }
     numberDensity(p, neighbours_, kernel_.re_n, p.n);
   }
   for (; e < pipeline_.size() && pipeline_[e]->stage() != Stage::Accounting; ++e) {

@@ -109,7 +109,8 @@ class Simulation {
   double skin_ = 0.0;
   std::vector<double> x_built_, y_built_;
   long neighbour_builds_ = 0;
-  std::vector<double> ax_, ay_, x_old_, y_old_;
+  std::vector<double> ax_, ay_, x_old_, y_old_, x_predicted_, y_predicted_;
+  std::vector<int> moved_;
   StageTimes times_;
   Totals totals_;
   double time_ = 0.0;

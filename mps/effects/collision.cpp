@@ -37,7 +37,10 @@ class Collision final : public Effect {
       const int found = sweep(ctx);
       if (found == 0) break;
       collisions += found;
-      refreshGeometry(p, ctx.neighbours);
+      moved_.clear();
+      for (long i = first; i < n; ++i)
+        if (dvx_[i] != 0.0 || dvy_[i] != 0.0) moved_.push_back(static_cast<int>(i));
+      refreshGeometryOf(p, ctx.neighbours, moved_);
     }
     const double contact = 0.5 * distance_;
 #pragma omp parallel for schedule(static) reduction(+ : collisions)
@@ -106,6 +109,7 @@ class Collision final : public Effect {
   static constexpr int kMaxPasses = 8;
   double distance_, restitution_;
   std::vector<double> dvx_, dvy_;
+  std::vector<int> moved_;
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The cell-list search finds exactly the pairs of the brute-force search, with the same geometry.
+// The cell-list search finds exactly the pairs of the brute-force search, with the same geometry; refreshing the
+// pairs of the particles that moved equals refreshing all.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,4 +54,29 @@ TEST(Neighbours, RefreshFollowsTheParticles) {
   refreshGeometry(p, nl);
   EXPECT_DOUBLE_EQ(nl.begin(0)->r, 0.02);
   EXPECT_DOUBLE_EQ(nl.begin(1)->dx, -0.02);
+}
+
+TEST(Neighbours, RefreshOfTheMovedParticlesGivesTheFullRefreshBitForBit) {
+  // 400 points with dummies among them; 7 move (one of them next to another moved one): the pairs of the moved
+  // ones, updated from their own rows, equal a refresh of every pair.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 0.2), kick(-0.003, 0.003);
+  Particles p;
+  for (int k = 0; k < 400; ++k) p.add(k < 80 ? Kind::Dummy : Kind::Fluid, u(rng), u(rng), 1000.0, 0);
+  NeighbourList partial;
+  buildNeighbours(p, 0.03, partial);
+  const std::vector<int> moved = {100, 101, 150, 222, 300, 301, 399};
+  for (const int m : moved) {
+    p.x[m] += kick(rng);
+    p.y[m] += kick(rng);
+  }
+  NeighbourList full = partial;
+  refreshGeometry(p, full);
+  refreshGeometryOf(p, partial, moved);
+  ASSERT_EQ(full.pairs.size(), partial.pairs.size());
+  for (std::size_t k = 0; k < full.pairs.size(); ++k) {
+    EXPECT_EQ(full.pairs[k].dx, partial.pairs[k].dx) << k;
+    EXPECT_EQ(full.pairs[k].dy, partial.pairs[k].dy) << k;
+    EXPECT_EQ(full.pairs[k].r, partial.pairs[k].r) << k;
+  }
 }
