@@ -1,7 +1,8 @@
 // Microbenchmarks of the MPS kernels on the dam-break column at three resolutions chosen for about 1e3, 1e4
 // and 1e5 particles (fluid + wall + dummy): neighbour search, number density, gradient and Laplacian, PPE
 // assembly, PPE solve (incomplete Cholesky + CG) and a whole step with its per-stage times as counters (s_*: the
-// stages of run.json's stage_seconds, p_*: their parts, such as the PPE's assembly, preconditioner and CG).
+// stages of run.json's stage_seconds, p_*: their parts, such as the PPE's assembly, preconditioner and CG) and the
+// peak memory per particle; the step also at L/40 (5 172 particles) and about 1e6 particles.
 // Run: build/bench/mpsv_bench [--benchmark_filter=...]; OMP_DYNAMIC=false OMP_NUM_THREADS=1 or 2 for the thread
 // speed-up; bench/step_scaling.sh fits the scaling exponent and the speed-up from BM_Step.
 // MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner.scheme=amg).
@@ -11,6 +12,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -82,6 +85,26 @@ mps::AmgOptions amgOptions() {
 // L/n giving about 1e3, 1e4 and 1e5 particles (2 n^2 fluid plus about 50 n wall and dummy particles).
 void resolutions(benchmark::internal::Benchmark* b) {
   for (int n : {13, 59, 212}) b->Arg(n);
+}
+
+// BM_Step adds the L/40 dam break itself (5 172 particles) and about 1e6 particles.
+void stepResolutions(benchmark::internal::Benchmark* b) {
+  for (int n : {13, 40, 59, 212, 700}) b->Arg(n);
+}
+
+// The process's peak resident memory (VmHWM of /proc/self/status), in bytes; 0 where it cannot be read.
+double peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kib = 0.0;
+      status >> kib;
+      return kib * 1024.0;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0.0;
 }
 
 void countParticles(benchmark::State& state, const mps::Simulation& sim) {
@@ -234,6 +257,8 @@ void BM_Step(benchmark::State& state) {
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(sim.particles().size()), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["ppe_iterations"] = static_cast<double>(sim.totals().ppe_iterations - iterations_before) / steps;
+  // One size per process (bench/step_scaling.sh): the peak is this size's, the scene and the binary included.
+  state.counters["peak_bytes_per_particle"] = peakResidentBytes() / static_cast<double>(sim.particles().size());
   state.counters["s_neighbours"] = (after.neighbours - before.neighbours) / steps;
   state.counters["s_number_density"] = (after.number_density - before.number_density) / steps;
   state.counters["s_checks"] = (after.checks - before.checks) / steps;
@@ -258,4 +283,4 @@ BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Laplacian)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PpeAssembly)->Apply(resolutions)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(BM_PpeSolve)->ArgsProduct({{13, 59, 212}, {0, 1}})->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK(BM_Step)->Apply(resolutions)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_Step)->Apply(stepResolutions)->Unit(benchmark::kMillisecond)->Iterations(20);

@@ -5,7 +5,7 @@
 # Prints per size the median step time over REPEATS rounds and the stage shares, the exponent p of t_step ~ N^p
 # (least squares of log t against log N) for each thread count, and the speed-up t(1)/t(2) per size. Raw JSON goes
 # to OUTDIR.
-# Usage: [REPEATS=3] [MPSV_BENCH_SET="mps.preconditioner.scheme=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
+# Usage: [REPEATS=3] [SIZES="13 59 212"] [MPSV_BENCH_SET="mps.preconditioner.scheme=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
 # mpsv_bench target; MPSV_BENCH_SET overrides scene keys, e.g. the preconditioner, default AMG)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,8 +19,10 @@ echo "scene overrides (MPSV_BENCH_SET): ${MPSV_BENCH_SET:-none}"
 # REPEATS rounds (default 3): a 1e3-particle step takes about a millisecond, so one process's 20 steps are easily
 # disturbed; each size and thread count is the median of the rounds.
 repeats=${REPEATS:-3}
+# SIZES: the L/n of BM_Step (13, 40, 59, 212, 700: about 1e3, 5e3, 1e4, 1e5 and 1e6 particles); 700 takes minutes.
+sizes=${SIZES:-13 59 212}
 for ((round = 1; round <= repeats; round++)); do
-  for n in 13 59 212; do
+  for n in $sizes; do
     for threads in 1 2; do
       OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_Step/$n/" \
         --benchmark_format=json --benchmark_out="$out/step_n${n}_t${threads}_r${round}.json" \
@@ -46,16 +48,17 @@ runs = {k: sorted(v, key=lambda b: b["real_time"])[len(v) // 2] for k, v in roun
 spread = {k: (min(b["real_time"] for b in v), max(b["real_time"] for b in v)) for k, v in rounds.items()}
 sizes = sorted({n for n, _ in runs})
 stage_keys = sorted({k for b in runs.values() for k in b if k.startswith("s_")})
-print("%-6s %9s %8s %12s %12s %12s %8s %6s  %s" % ("L/n", "particles", "fluid", "step_ms(1t)", "cpu_ms(1t)",
-                                                   "step_ms(2t)", "speedup", "PPE_it", "stage shares at 1 thread"))
+print("%-6s %9s %8s %12s %12s %10s %12s %8s %6s %8s  %s" % ("L/n", "particles", "fluid", "step_ms(1t)", "cpu_ms(1t)",
+                                                   "us/p-step", "step_ms(2t)", "speedup", "PPE_it", "B/part",
+                                                   "stage shares at 1 thread"))
 for n in sizes:
     one, two = runs[(n, 1)], runs[(n, 2)]
     t1, t2 = one["real_time"], two["real_time"]  # ms per step (Unit kMillisecond)
     total = sum(one[k] for k in stage_keys)
     shares = ", ".join("%s %.0f%%" % (k[2:], 100 * one[k] / total) for k in sorted(stage_keys, key=lambda k: -one[k]))
-    print("L/%-4d %9d %8d %12.2f %12.2f %12.2f %7.2fx %6.1f  %s" % (n, one["particles"], one["fluid"], t1,
-                                                                  one["cpu_time"], t2, t1 / t2, one["ppe_iterations"],
-                                                                  shares))
+    print("L/%-4d %9d %8d %12.2f %12.2f %10.3f %12.2f %7.2fx %6.1f %8.0f  %s"
+          % (n, one["particles"], one["fluid"], t1, one["cpu_time"], 1e3 * t1 / one["particles"], t2, t1 / t2,
+             one["ppe_iterations"], one.get("peak_bytes_per_particle", 0.0), shares))
     print("       rounds: 1 thread %.2f .. %.2f ms, 2 threads %.2f .. %.2f ms (%d rounds)"
           % (spread[(n, 1)] + spread[(n, 2)] + (len(rounds[(n, 1)]),)))
 for threads in (1, 2):
