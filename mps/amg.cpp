@@ -6,42 +6,35 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mps/team.hpp"
+
 namespace mpsv::mps {
 namespace {
 
-// Below this many matrix entries a sweep takes a few microseconds, about what starting and joining a team costs: the
-// coarse levels of the cycle run on one thread (each row is computed the same way, so the result does not change).
-constexpr long kEntriesWorthThreads = 32768;
-bool worthThreads(long entries) { return entries >= kEntriesWorthThreads; }
 
-// y = M x, one row per iteration: parallel and, row by row, in a fixed order.
-void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+// y = M x, one row per iteration (y sized by the caller).
+void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y, team::Run run) {
   const int* outer = m.outer;
   const int* inner = m.inner;
   const double* value = m.value;
-  const long rows = m.rows;
-  y.resize(rows);
-#pragma omp parallel for schedule(static) if (worthThreads(m.nonZeros()))
-  for (long r = 0; r < rows; ++r) {
+  team::forEach(run, m.rows, [&](long r) {
     double s = 0.0;
     for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
     y[r] = s;
-  }
+  });
 }
 
-// residual = b - A x
-void residualOf(const CsrView& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual) {
+// residual = b - A x (residual sized by the caller).
+void residualOf(const CsrView& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
+                team::Run run) {
   const int* outer = a.outer;
   const int* inner = a.inner;
   const double* value = a.value;
-  const long rows = a.rows;
-  residual.resize(rows);
-#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
-  for (long r = 0; r < rows; ++r) {
+  team::forEach(run, a.rows, [&](long r) {
     double s = b[r];
     for (int p = outer[r]; p < outer[r + 1]; ++p) s -= value[p] * x[inner[p]];
     residual[r] = s;
-  }
+  });
 }
 
 // The transpose, in parallel: each thread takes a contiguous block of rows, counts its entries per column, and
@@ -347,6 +340,7 @@ void SmoothedAggregationAmg::setup(const CsrView& a_in) {
     a = owned.view();
     theta *= 0.5;
   }
+  sizeWorkspace();
   level_unknowns_.push_back(a.rows);
   level_nonzeros_.push_back(a.nonZeros());
   // The coarsest level, solved exactly: its lower triangle is all a sparse LDL^T reads.
@@ -411,79 +405,90 @@ void SmoothedAggregationAmg::refreshFinestLevel(const CsrView& a, const std::vec
   top.restriction = transposeOf(top.prolongation);
   level_unknowns_.front() = a.rows;
   level_nonzeros_.front() = a.nonZeros();
+  sizeWorkspace();
 }
 
-void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+void SmoothedAggregationAmg::sizeWorkspace() {
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    Level& level = levels_[l];
+    const auto n = level.prolongation.rows, coarse = level.prolongation.cols;
+    for (Eigen::VectorXd* v : {&level.residual, &level.swept, &level.coarse_residual, &level.coarse_step}) v->resize(n);
+    for (Eigen::VectorXd* v : {&level.coarse_rhs, &level.coarse_x}) v->resize(coarse);
+  }
+}
+
+void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x, team::Run run) const {
   if (l == levels_.size()) {
-    x = coarsest_.rows() > 0 ? Eigen::VectorXd(coarse_solver_.solve(b)) : Eigen::VectorXd();
+    team::once(run, [&] { x = coarsest_.rows() > 0 ? Eigen::VectorXd(coarse_solver_.solve(b)) : Eigen::VectorXd(); });
     return;
   }
-  // Every loop below is one parallel region that does what would otherwise take two (the fork-joins, not the
-  // arithmetic, limit the speed-up of the small levels); the operations and their order are those of the plain
-  // sweeps, so the result is the same bit for bit.
+  const CsrView a = matrixAt(l);
+  if (run == team::Run::Shared && !team::worthSharing(a.nonZeros())) {
+    team::once([&] { cycle(l, b, x, team::Run::Alone); });
+    return;
+  }
   const Level& level = levels_[l];
   const auto n = static_cast<long>(b.size());
   const double* w = level.omega_over_diag.data();
-  const CsrView a = matrixAt(l);
   const int* outer = a.outer;
   const int* inner = a.inner;
   const double* value = a.value;
-  x.resize(n);
-  level.residual.resize(n);
-  level.swept.resize(n);
-  // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly.
-#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
-  for (long i = 0; i < n; ++i) {
+  if (x.size() != n) team::once(run, [&] { x.resize(n); });  // the same branch in every thread
+  // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly: one loop for
+  // what would otherwise take two, with the operations and their order of the plain sweeps.
+  team::forEach(run, n, [&](long i) {
     double s = b[i];
     for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * (w[inner[p]] * b[inner[p]]);
     x[i] = w[i] * b[i];
     level.residual[i] = s;
-  }
+  });
   // Jacobi sweep x <- x + w (b - A x), out of place.
   auto sweep = [&] {
-    const double* xs = x.data();
-    double* out = level.swept.data();
-#pragma omp parallel for schedule(static) if (worthThreads(a.nonZeros()))
-    for (long i = 0; i < n; ++i) {
+    team::forEach(run, n, [&](long i) {
       double s = b[i];
-      for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * xs[inner[p]];
-      out[i] = xs[i] + w[i] * s;
-    }
-    x.swap(level.swept);
+      for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * x[inner[p]];
+      level.swept[i] = x[i] + w[i] * s;
+    });
+    team::once(run, [&] { x.swap(level.swept); });
   };
   for (int s = 1; s < options_.smoothing_sweeps; ++s) {
     sweep();
-    residualOf(a, b, x, level.residual);
+    residualOf(a, b, x, level.residual, run);
   }
-  multiply(level.restriction, level.residual, level.coarse_rhs);
-  coarseCorrection(l + 1, level.coarse_rhs, level.coarse_x);
-  {  // x += P e, the coarse correction
-    const CsrMatrix& pm = level.prolongation;
-    const double* e = level.coarse_x.data();
-#pragma omp parallel for schedule(static) if (worthThreads(pm.nonZeros()))
-    for (long i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int p = pm.outer[i]; p < pm.outer[i + 1]; ++p) s += pm.value[p] * e[pm.inner[p]];
-      x[i] += s;
-    }
-  }
+  multiply(level.restriction, level.residual, level.coarse_rhs, run);
+  coarseCorrection(l + 1, level.coarse_rhs, level.coarse_x, run);
+  const CsrMatrix& pm = level.prolongation;
+  team::forEach(run, n, [&](long i) {  // x += P e, the coarse correction
+    double s = 0.0;
+    for (int p = pm.outer[i]; p < pm.outer[i + 1]; ++p) s += pm.value[p] * level.coarse_x[pm.inner[p]];
+    x[i] += s;
+  });
   for (int s = 0; s < options_.smoothing_sweeps; ++s) sweep();
 }
 
-void SmoothedAggregationAmg::coarseCorrection(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-  cycle(l, b, x);
-  if (l == levels_.size()) return;
+void SmoothedAggregationAmg::coarseCorrection(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                              team::Run run) const {
+  if (l == levels_.size()) {
+    cycle(l, b, x, run);  // exact
+    return;
+  }
+  const CsrView a = matrixAt(l);
+  if (run == team::Run::Shared && !team::worthSharing(a.nonZeros())) {  // every cycle of a small level on one thread
+    team::once([&] { coarseCorrection(l, b, x, team::Run::Alone); });
+    return;
+  }
+  cycle(l, b, x, run);
   // Further cycles on the remaining residual: x += B (b - A x). Each is the same symmetric cycle, so the
   // correction (I - (I - B A)^k) A^-1 stays symmetric and positive definite.
   const Level& level = levels_[l];
   for (int k = 1; k < options_.cycle_index; ++k) {
-    residualOf(matrixAt(l), b, x, level.coarse_residual);
-    cycle(l, level.coarse_residual, level.coarse_step);
-    x += level.coarse_step;
+    residualOf(a, b, x, level.coarse_residual, run);
+    cycle(l, level.coarse_residual, level.coarse_step, run);
+    team::forEach(run, static_cast<long>(x.size()), [&](long i) { x[i] += level.coarse_step[i]; });
   }
 }
 
-void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const { cycle(0, r, z); }
+void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const { cycle(0, r, z, team::Run::Shared); }
 
 double SmoothedAggregationAmg::operatorComplexity() const {
   if (level_nonzeros_.empty() || level_nonzeros_.front() == 0) return 1.0;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mps/preconditioner.hpp"
+#include "mps/team.hpp"
 
 namespace mpsv::mps {
 
@@ -68,9 +69,12 @@ class SmoothedAggregationAmg : public Preconditioner {
     // Work space of the cycle.
     mutable Eigen::VectorXd residual, coarse_rhs, coarse_x, swept, coarse_residual, coarse_step;
   };
-  void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // In the team of the CG solve (mps/team.hpp), or by one thread alone: a level too small to share runs its whole
+  // cycle, coarser levels included, on one thread behind a single barrier.
+  void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x, team::Run run) const;
   // x ~ A_l^-1 b by cycle_index cycles of level l (x from 0; one cycle on the coarsest level, which is exact).
-  void coarseCorrection(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  void coarseCorrection(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x, team::Run run) const;
+  void sizeWorkspace();  // every level's vectors at their level's size
   // The hierarchy of an earlier matrix for the new matrix `a` (see AmgOptions::reuse_solves).
   void refreshFinestLevel(const CsrView& a, const std::vector<int>& previous_row);
   CsrView matrixAt(std::size_t level) const { return level == 0 ? fine_ : levels_[level].a.view(); }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "mps/team.hpp"
+
 namespace mpsv::mps {
 
 void ZeroFillIncompleteCholesky::factorise(Eigen::Index n, const int* outer, const int* inner, const double* values) {
@@ -89,8 +91,14 @@ void ZeroFillIncompleteCholesky::factorise(Eigen::Index n, const int* outer, con
   ok_ = ok;
 }
 
+void ZeroFillIncompleteCholesky::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+  team::once([&] { z = r; });
+  apply(z);
+}
+
+// The blocks shared by the team of the solve (mps/team.hpp), one thread per block at a time.
 void ZeroFillIncompleteCholesky::apply(Eigen::VectorXd& z) const {
-#pragma omp parallel for schedule(static, 1)
+#pragma omp for schedule(static, 1)
   for (int b = 0; b < blocks_; ++b) {
     const Eigen::Index first = blockBegin(b), last = blockBegin(b + 1);
     for (Eigen::Index i = first; i < last; ++i) {  // L y = r

@@ -24,10 +24,7 @@ class ZeroFillIncompleteCholesky : public Preconditioner {
     factorise(a.rows, a.outer, a.inner, a.value);
   }
   long builds() const override { return builds_; }
-  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
-    z = r;
-    apply(z);
-  }
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
   std::string describe() const override;
 
   // `outer`/`inner`/`values`: a symmetric matrix in compressed rows with both triangles stored, columns in any

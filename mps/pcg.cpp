@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "mps/team.hpp"
+
 namespace mpsv::mps {
 namespace {
 
@@ -11,17 +13,13 @@ namespace {
 // split evenly between the threads (chunks of 2048 would put 4 096 of 4 500 rows on one of two threads).
 constexpr Eigen::Index kChunk = 256;
 
-// Sum over fixed chunks of [0, n): chunk_sum(begin, end) gives one chunk's part; the parts are added in chunk order,
-// so the sum does not depend on the thread count.
-template <class ChunkSum>
-double sumOverChunks(Eigen::Index n, std::vector<double>& partial, ChunkSum&& chunk_sum) {
-  const Eigen::Index chunks = (n + kChunk - 1) / kChunk;
-  partial.assign(chunks, 0.0);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < chunks; ++c) partial[c] = chunk_sum(c * kChunk, std::min(n, (c + 1) * kChunk));
-  double s = 0.0;
-  for (double v : partial) s += v;
-  return s;
+long chunksOf(Eigen::Index n) { return static_cast<long>((n + kChunk - 1) / kChunk); }
+
+// Sum of per_row(i) over [0, n) in fixed chunks (team::sum).
+template <class PerRange>
+double sumOverChunks(Eigen::Index n, std::vector<double>& partial, PerRange&& per_range) {
+  return team::sum(chunksOf(n), partial,
+                   [&](long c) { return per_range(c * kChunk, std::min<Eigen::Index>(n, (c + 1) * kChunk)); });
 }
 
 double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<double>& partial) {
@@ -32,21 +30,7 @@ double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<doubl
   });
 }
 
-// y = A x, row by row.
-void multiply(const CsrView& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = a.outer;
-  const int* inner = a.inner;
-  const double* value = a.value;
-  const long n = a.rows;
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < n; ++r) {
-    double s = 0.0;
-    for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
-    y[r] = s;
-  }
-}
-
-// q = A p and the dot product p.q in one parallel region.
+// q = A p and the dot product p.q in one loop.
 double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& q, std::vector<double>& partial) {
   const int* outer = a.outer;
   const int* inner = a.inner;
@@ -63,7 +47,7 @@ double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& 
   });
 }
 
-// x += alpha p, r -= alpha q and the new r.r in one parallel region.
+// x += alpha p, r -= alpha q and the new r.r in one loop.
 double updateAndNorm(double alpha, const Eigen::VectorXd& p, const Eigen::VectorXd& q, Eigen::VectorXd& x,
                      Eigen::VectorXd& r, std::vector<double>& partial) {
   return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
@@ -83,43 +67,51 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
                                          Eigen::VectorXd& x, double tolerance, int max_iterations) {
   CgResult result;
   const Eigen::Index n = b.size();
-  std::vector<double> partial;
-  const double b_norm2 = dot(b, b, partial);
-  if (b_norm2 == 0.0) {
-    x.setZero();
-    result.converged = true;
-    return result;
-  }
-  const double threshold2 = tolerance * tolerance * b_norm2;
+  std::vector<double> partial(chunksOf(n));
   Eigen::VectorXd r(n), z(n), p(n), q(n);
-  multiply(a, x, q);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) r[i] = b[i] - q[i];
-  double r_norm2 = dot(r, r, partial);
-  if (r_norm2 <= threshold2) {
-    result.residual = std::sqrt(r_norm2 / b_norm2);
-    result.converged = true;
-    return result;
+  const int* outer = a.outer;
+  const int* inner = a.inner;
+  const double* value = a.value;
+  // One team for the whole solve (mps/team.hpp). The scalars are private: every thread computes the same ones from
+  // the same sums, so all take the same branches.
+#pragma omp parallel
+  {
+    const double b_norm2 = dot(b, b, partial);
+    const double threshold2 = tolerance * tolerance * b_norm2;
+    double r_norm2 = 0.0;
+    int it = 0;
+    if (b_norm2 == 0.0) {
+      team::forEach(n, [&](long i) { x[i] = 0.0; });
+    } else {
+      team::forEach(n, [&](long i) {  // r = b - A x
+        double s = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
+        r[i] = b[i] - s;
+      });
+      r_norm2 = dot(r, r, partial);
+      if (r_norm2 > threshold2) {
+        m.apply(r, z);
+        team::forEach(n, [&](long i) { p[i] = z[i]; });
+        double rz = dot(r, z, partial);
+        while (it < max_iterations) {
+          const double alpha = rz / multiplyDot(a, p, q, partial);
+          ++it;
+          r_norm2 = updateAndNorm(alpha, p, q, x, r, partial);
+          if (!std::isfinite(r_norm2) || r_norm2 <= threshold2) break;
+          m.apply(r, z);
+          const double rz_new = dot(r, z, partial);
+          const double beta = rz_new / rz;
+          rz = rz_new;
+          team::forEach(n, [&](long i) { p[i] = z[i] + beta * p[i]; });
+        }
+      }
+    }
+    team::once([&] {
+      result.iterations = it;
+      result.residual = b_norm2 == 0.0 ? 0.0 : std::sqrt(r_norm2 / b_norm2);
+      result.converged = b_norm2 == 0.0 || (std::isfinite(r_norm2) && r_norm2 <= threshold2);
+    });
   }
-  m.apply(r, z);
-  p = z;
-  double rz = dot(r, z, partial);
-  int it = 0;
-  while (it < max_iterations) {
-    const double alpha = rz / multiplyDot(a, p, q, partial);
-    ++it;
-    r_norm2 = updateAndNorm(alpha, p, q, x, r, partial);
-    if (!std::isfinite(r_norm2) || r_norm2 <= threshold2) break;
-    m.apply(r, z);
-    const double rz_new = dot(r, z, partial);
-    const double beta = rz_new / rz;
-    rz = rz_new;
-#pragma omp parallel for schedule(static)
-    for (Eigen::Index i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
-  }
-  result.iterations = it;
-  result.residual = std::sqrt(r_norm2 / b_norm2);
-  result.converged = std::isfinite(r_norm2) && r_norm2 <= threshold2;
   return result;
 }
 

@@ -35,7 +35,9 @@ class Preconditioner {
   virtual bool startsAfresh() const { return true; }
   // Setups since construction (a preconditioner that reuses nothing is set up once per solve).
   virtual long builds() const = 0;
-  // z = M^-1 r. Not thread-safe: it may use the preconditioner's own work space.
+  // z = M^-1 r, inside the CG solve's parallel region: called by every thread of the team (or by one thread outside
+  // any region), it shares its loops with orphaned worksharing constructs (mps/team.hpp). It may use the
+  // preconditioner's own work space, so two solves must not apply it at once.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
   // False when the last setup broke down (the solve then reports non-convergence).
   virtual bool ok() const = 0;

@@ -1,0 +1,64 @@
+// The loops of a pressure solve that runs inside one OpenMP parallel region: CG and its preconditioner's cycle are
+// dozens of short loops per iteration, and at a few thousand unknowns starting and joining a team for each costs
+// about as much as the loop (docs/results.md). Every thread of the team calls these in the same order with the same
+// arguments (or a single thread calls them outside any parallel region, where they run serially); each ends with a
+// barrier. Each element is computed the same way whichever thread takes it, so results do not depend on the team.
+#pragma once
+
+#include <vector>
+
+namespace mpsv::mps::team {
+
+// Below this many matrix entries a loop takes a few microseconds, about what sharing it costs: one thread runs it.
+constexpr long kEntriesWorthSharing = 32768;
+inline bool worthSharing(long entries) { return entries >= kEntriesWorthSharing; }
+
+// body(i) for i in [0, n), split statically over the team.
+template <class Body>
+void forEach(long n, Body&& body) {
+#pragma omp for schedule(static)
+  for (long i = 0; i < n; ++i) body(i);
+}
+
+// body() once, by one thread of the team (resizing shared vectors, a small direct solve).
+template <class Body>
+void once(Body&& body) {
+#pragma omp single
+  body();
+}
+
+// Where a piece of a solve runs: shared by the team (the functions above), or by one thread alone (plain loops, no
+// OpenMP construct), as inside team::once, where a worksharing construct may not be nested.
+enum class Run { Shared, Alone };
+
+template <class Body>
+void forEach(Run run, long n, Body&& body) {
+  if (run == Run::Shared) {
+    forEach(n, body);
+  } else {
+    for (long i = 0; i < n; ++i) body(i);
+  }
+}
+
+template <class Body>
+void once(Run run, Body&& body) {
+  if (run == Run::Shared)
+    once(body);
+  else
+    body();
+}
+
+// The sum of chunk_sum(c) over the chunks c in [0, chunks), added in chunk order, so that every thread returns the
+// same value whatever the team: the parts go to `partial` (at least `chunks` long), each thread adds them, and a
+// barrier keeps `partial` until every thread has.
+template <class ChunkSum>
+double sum(long chunks, std::vector<double>& partial, ChunkSum&& chunk_sum) {
+#pragma omp for schedule(static)
+  for (long c = 0; c < chunks; ++c) partial[c] = chunk_sum(c);
+  double s = 0.0;
+  for (long c = 0; c < chunks; ++c) s += partial[c];
+#pragma omp barrier
+  return s;
+}
+
+}  // namespace mpsv::mps::team
