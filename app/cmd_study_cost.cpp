@@ -234,24 +234,34 @@ json scalarResults(const Scene& scene, const compare::RunData& data, const compa
 }
 
 // Per code and scalar: the grid convergence index over the completed runs (Celik et al. 2008), h = l0 or the cell
-// size; and for each scalar both codes have, the difference of their finest runs beside the combined numerical
-// uncertainty sqrt(U_mps^2 + U_foam^2).
+// size, with each run's wall time and, where the ladder gives an extrapolated value, its relative error against it
+// (the cost of accuracy against the code's own converged answer); and for each scalar both codes have, the
+// difference of their finest runs beside the combined numerical uncertainty sqrt(U_mps^2 + U_foam^2).
 json uncertaintyOf(const json& rows) {
   json per_code = json::object();
   std::map<std::string, std::map<std::string, GciResult>> results;
   std::map<std::string, std::map<std::string, double>> finest;
   for (const std::string code : {"mps", "interFoam"}) {
     std::map<std::string, std::vector<GridLevel>> levels;
+    std::map<double, json> wall_of_size;
     for (const auto& r : rows)
-      if (r["code"] == code && r.contains("scalars"))
+      if (r["code"] == code && r.contains("scalars")) {
+        wall_of_size[r["size"].get<double>()] = r["wall_seconds"];
         for (const auto& [name, value] : r["scalars"].items())
           levels[name].push_back({r["size"].get<double>(), value.get<double>()});
+      }
     json code_json = json::object();
     for (const auto& [name, ladder] : levels) {
       const GciResult g = gridConvergenceIndex(ladder);
       json entry = toJson(g);
       json values = json::array();
-      for (const GridLevel& l : ladder) values.push_back({{"h", l.h}, {"value", l.phi}});
+      for (const GridLevel& l : ladder) {
+        json level = {{"h", l.h}, {"value", l.phi}, {"wall_seconds", wall_of_size[l.h]}};
+        level["error_vs_extrapolated"] = std::isfinite(g.phi_ext21) && g.phi_ext21 != 0.0
+                                             ? json(std::abs(l.phi - g.phi_ext21) / std::abs(g.phi_ext21))
+                                             : json(nullptr);
+        values.push_back(level);
+      }
       entry["ladder"] = values;
       code_json[name] = entry;
       results[code].emplace(name, g);

@@ -124,6 +124,33 @@ def figure_gci(cost, name, out):
     finish(fig, ax, "Grid convergence of %s (Celik et al. 2008)" % name, out)
 
 
+def figure_cost_own(cost, name, out):
+    """Each run's relative error against its own code's extrapolated value, against its wall time (log-log)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    drawn = False
+    for code in CODES:
+        g = cost["uncertainty"]["per_code"].get(code, {}).get(name)
+        if not g or g.get("phi_ext21") is None:
+            continue
+        ladder = sorted((l for l in g["ladder"] if l.get("error_vs_extrapolated") and l.get("wall_seconds")),
+                        key=lambda l: l["wall_seconds"])
+        if not ladder:
+            continue
+        ax.loglog([l["wall_seconds"] for l in ladder], [l["error_vs_extrapolated"] for l in ladder], "o-",
+                  color=COLOUR[code], label="%s (extrapolated %.4g)" % (LABEL[code], g["phi_ext21"]))
+        for l in ladder:
+            ax.annotate("%.3g mm" % (1e3 * l["h"]), (l["wall_seconds"], l["error_vs_extrapolated"]),
+                        textcoords="offset points", xytext=(4, 4), fontsize=7)
+        drawn = True
+    if not drawn:
+        plt.close(fig)
+        return False
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel("|value - own extrapolated| / |own extrapolated|")
+    finish(fig, ax, "Cost of accuracy against each code's own converged %s" % name, out)
+    return True
+
+
 def gci_rows(cost):
     rows = []
     unc = cost.get("uncertainty", {})
@@ -243,6 +270,10 @@ def main(out_dir):
             f = "gci_%s.png" % name
             figure_gci(cost, name, os.path.join(out_dir, f))
             figures.append((f, "%s against resolution; dashed: extrapolated value; bar: GCI_fine on the finest run" % name))
+            f = "cost_own_%s.png" % name
+            if figure_cost_own(cost, name, os.path.join(out_dir, f)):
+                figures.append((f, "%s: each run's error against its own code's extrapolated value, against wall time"
+                                % name))
     gci_table, between_table = gci_rows(cost)
     stages = cost.get("mps_finest_stages")
     if stages:
