@@ -85,6 +85,33 @@ int poissonIterations(Preconditioner& m, int n) {
   return r.iterations;
 }
 
+// Five random pairs u, v: v.Mu = u.Mv (symmetric) and u.Mu > 0 (positive).
+void expectSymmetricPositiveDefinite(const Preconditioner& m, Eigen::Index n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd u(n), v(n), mu, mv;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      u[i] = g(rng);
+      v[i] = g(rng);
+    }
+    m.apply(u, mu);
+    m.apply(v, mv);
+    EXPECT_NEAR(v.dot(mu), u.dot(mv), 1e-10 * mu.norm() * v.norm());
+    EXPECT_GT(u.dot(mu), 0.0);
+  }
+}
+
+// |p - p_direct| / |p_direct| at the unknowns of the PPE's last system, p the pressures it wrote to `particles`.
+double errorAgainstDirectSolve(const PressurePoisson& ppe, const Particles& particles) {
+  Eigen::VectorXd p(ppe.rhs().size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (ppe.unknownOf()[i] >= 0) p[ppe.unknownOf()[i]] = particles.p[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(ppe.matrix());
+  const Eigen::VectorXd exact = direct.solve(ppe.rhs());
+  return (exact - p).norm() / exact.norm();
+}
+
 }  // namespace
 
 TEST(SmoothedAggregationAmg, CgIterationsGrowFarSlowerThanIncompleteCholeskysOnThePoissonProblem) {
@@ -123,20 +150,7 @@ TEST(SmoothedAggregationAmg, TheCycleIsSymmetricPositiveDefinite) {
   amg.setup(ppe.system());
   ASSERT_TRUE(amg.ok());
   ASSERT_GE(amg.levels(), 2);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> g;
-  const auto n = ppe.matrix().rows();
-  for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd u(n), v(n), mu, mv;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      u[i] = g(rng);
-      v[i] = g(rng);
-    }
-    amg.apply(u, mu);
-    amg.apply(v, mv);
-    EXPECT_NEAR(v.dot(mu), u.dot(mv), 1e-10 * mu.norm() * v.norm());
-    EXPECT_GT(u.dot(mu), 0.0);
-  }
+  expectSymmetricPositiveDefinite(amg, ppe.matrix().rows(), 3);
 }
 
 TEST(SmoothedAggregationAmg, PpeSolveMatchesADirectSolve) {
@@ -148,12 +162,7 @@ TEST(SmoothedAggregationAmg, PpeSolveMatchesADirectSolve) {
   s.tolerance = 1e-10;
   const PpeResult r = ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s);
   ASSERT_TRUE(r.converged);
-  Eigen::VectorXd p(r.unknowns);
-  for (std::size_t i = 0; i < system.p.size(); ++i)
-    if (ppe.unknownOf()[i] >= 0) p[ppe.unknownOf()[i]] = system.p.p[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(ppe.matrix());
-  const Eigen::VectorXd exact = direct.solve(ppe.rhs());
-  EXPECT_LT((exact - p).norm() / exact.norm(), 1e-8);
+  EXPECT_LT(errorAgainstDirectSolve(ppe, system.p), 1e-8);
 }
 
 TEST(SmoothedAggregationAmg, SolveIsTheSameBitForBitWithOneOrTwoThreads) {
@@ -206,24 +215,8 @@ TEST(SmoothedAggregationAmg, AHierarchyKeptForAMovedSystemStaysAnSpdPrecondition
   EXPECT_FALSE(moved.preconditioner_built);
   EXPECT_EQ(amg.builds(), 1);
   EXPECT_EQ(amg.reuses(), 1);
-  Eigen::VectorXd p(moved.unknowns);
-  for (std::size_t i = 0; i < system.p.size(); ++i)
-    if (ppe.unknownOf()[i] >= 0) p[ppe.unknownOf()[i]] = system.p.p[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(ppe.matrix());
-  const Eigen::VectorXd exact = direct.solve(ppe.rhs());
-  EXPECT_LT((exact - p).norm() / exact.norm(), 1e-8);
-  std::normal_distribution<double> g;
-  for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd u(moved.unknowns), v(moved.unknowns), mu, mv;
-    for (Eigen::Index i = 0; i < u.size(); ++i) {
-      u[i] = g(rng);
-      v[i] = g(rng);
-    }
-    amg.apply(u, mu);
-    amg.apply(v, mv);
-    EXPECT_NEAR(v.dot(mu), u.dot(mv), 1e-10 * mu.norm() * v.norm());
-    EXPECT_GT(u.dot(mu), 0.0);
-  }
+  EXPECT_LT(errorAgainstDirectSolve(ppe, system.p), 1e-8);
+  expectSymmetricPositiveDefinite(amg, moved.unknowns, 5);
   EXPECT_FALSE(ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s).preconditioner_built);
   EXPECT_TRUE(amg.startsAfresh()) << "three solves served: the next builds anew";
   EXPECT_TRUE(ppe.solve(system.p, system.nl, system.k, 1e-4, system.source, s).preconditioner_built);
