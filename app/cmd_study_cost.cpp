@@ -23,6 +23,7 @@
 #include "app/common.hpp"
 #include "compare/gci.hpp"
 #include "compare/metrics.hpp"
+#include "compare/pressure_metrics.hpp"
 #include "scene/output_contract.hpp"
 
 namespace mpsv::app {
@@ -214,7 +215,8 @@ json cheapestReaching(const json& rows, const std::string& code, const std::stri
 
 // The scalar results of one run that the grid-convergence estimate is made for: the final overflow (m2, and q/q0,
 // its share of the initial fluid), the mean arrival error over all Martin & Moyce marks (when the run reaches them
-// all) and the arrival time at each mark reached (T = t sqrt(2g/a)).
+// all), the arrival time at each mark reached (T = t sqrt(2g/a)), and per wall pressure sensor its plateau mean,
+// filtered peak and first impact (P = p / (rho g H), T = t sqrt(g/H); compare/pressure_metrics.hpp).
 json scalarResults(const Scene& scene, const compare::RunData& data, const compare::Comparison& c) {
   json out = json::object();
   if (scene.probes.reservoir && data.series.has("overflow_volume") && data.series.rows() > 0) {
@@ -229,6 +231,11 @@ json scalarResults(const Scene& scene, const compare::RunData& data, const compa
     if (e.reached > 0 && e.reached == static_cast<int>(e.z.size())) out["arrival_mean"] = e.mean;
     for (std::size_t k = 0; k < e.z.size(); ++k)
       if (std::isfinite(e.t_sim[k])) out[fmt::format("arrival_T_at_Z={:.4g}", e.z[k])] = e.t_sim[k];
+  }
+  for (const auto& [sensor, s] : compare::runSensorScalars(scene, data)) {
+    if (std::isfinite(s.plateau)) out["pressure_plateau_" + sensor] = s.plateau;
+    if (std::isfinite(s.peak)) out["pressure_peak_" + sensor] = s.peak;
+    if (s.impact) out["pressure_impact_T_" + sensor] = *s.impact;
   }
   return out;
 }

@@ -88,9 +88,9 @@ void codeMetrics(const Scene& scene, const std::string& code, const std::string&
     out.emplace_back(name, code, value, judged && sensor_judged ? toleranceOf(scene, name) : std::nullopt,
                      std::move(text), probe);
   };
-  const auto impact = firstCrossing(s.T, s.filtered, c.impact_level);
-  const auto peak = peakOf(s, w0, w1);
-  const double plateau = windowMean(s.T, s.filtered, p0, p1);
+  const SensorScalars own = sensorScalars(scene, s);
+  const auto& impact = own.impact;
+  const double plateau = own.plateau;
   if (exp) {
     const auto exp_impact = firstCrossing(exp->T, exp->filtered, c.impact_level);
     const double dT = impact && exp_impact ? std::abs(*impact - *exp_impact) : (impact || exp_impact ? kNaN : 0.0);
@@ -99,12 +99,12 @@ void codeMetrics(const Scene& scene, const std::string& code, const std::string&
                     c.impact_level, impactText(impact), impactText(exp_impact)));
   }
   std::string peak_text =
-      fmt::format("the largest filtered P over T in [{:.3g}, {:.3g}], at T = {:.4g}", w0, w1, peak.second);
+      fmt::format("the largest filtered P over T in [{:.3g}, {:.3g}], at T = {:.4g}", w0, w1, own.peak_T);
   if (exp) {
     const auto exp_peak = peakOf(*exp, w0, w1);
     peak_text += fmt::format("; the experiment's {:.4g} at T = {:.4g}", exp_peak.first, exp_peak.second);
   }
-  add("pressure_peak", peak.first, false, peak_text);
+  add("pressure_peak", own.peak, false, peak_text);
   if (exp) {
     const double exp_plateau = windowMean(exp->T, exp->filtered, p0, p1);
     add("pressure_plateau_relative", std::abs(plateau - exp_plateau) / std::abs(exp_plateau), true,
@@ -191,6 +191,22 @@ WindowRms rmsDifference(const std::vector<double>& Ta, const std::vector<double>
   }
   if (r.samples > 0) r.rms = std::sqrt(sum2 / r.samples);
   return r;
+}
+
+SensorScalars sensorScalars(const Scene& scene, const PressureSignal& s) {
+  const PressureComparison& c = *scene.comparison.pressure;
+  const auto peak = peakOf(s, c.window.first, c.window.second);
+  return {firstCrossing(s.T, s.filtered, c.impact_level), peak.first, peak.second,
+          windowMean(s.T, s.filtered, c.plateau.first, c.plateau.second)};
+}
+
+std::vector<std::pair<std::string, SensorScalars>> runSensorScalars(const Scene& scene, const RunData& run) {
+  std::vector<std::pair<std::string, SensorScalars>> out;
+  if (scene.probes.pressure.empty() || !scene.comparison.pressure) return out;
+  const auto signals = readRunPressure(scene, run.dir);
+  for (std::size_t k = 0; k < signals.size(); ++k)
+    out.emplace_back(scene.probes.pressure[k].name, sensorScalars(scene, signals[k]));
+  return out;
 }
 
 std::vector<PressureSignal> readRunPressure(const Scene& scene, const std::filesystem::path& run_dir) {

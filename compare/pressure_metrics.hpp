@@ -56,6 +56,18 @@ std::vector<PressureSignal> readRunPressure(const Scene& scene, const std::files
 // The experiment's table (columns T, P; '#' comment lines), filtered.
 PressureSignal readExperimentPressure(const Scene& scene, const std::filesystem::path& csv);
 
+// One sensor's scalars in a run, as the metrics define them: the first T at which the filtered P reaches
+// impact_level (none if it never does), the largest filtered P over the window [T0, T1] and its T, and the time mean
+// of the filtered P over the plateau.
+struct SensorScalars {
+  std::optional<double> impact;
+  double peak = 0.0, peak_T = 0.0;
+  double plateau = 0.0;
+};
+SensorScalars sensorScalars(const Scene& scene, const PressureSignal& signal);
+// Every sensor's scalars of one run, in the scene's order; empty without sensors or [comparison.pressure].
+std::vector<std::pair<std::string, SensorScalars>> runSensorScalars(const Scene& scene, const RunData& run);
+
 // The pressure metrics (metric names: the tolerance keys pressure_*, and pressure_peak): per sensor and code
 // against the experiment where the sensor has a reference table, and per sensor between the codes. None where
 // the scene has no sensors or no [comparison.pressure]; with sensors, a run without pressure.csv throws.

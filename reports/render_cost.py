@@ -97,8 +97,16 @@ def figure_fronts(cost, out):
     finish(fig, ax, "Front position of every run (darker: finer)", out)
 
 
-# The scalars whose grid convergence the figures show (arrival times at single marks stay in the table).
+# The scalars whose grid convergence the figures show (arrival times at single marks, pressure peaks and impact
+# times stay in the table), and each wall pressure sensor's plateau mean.
 GCI_FIGURES = ("overflow_fraction", "overflow_final", "arrival_mean")
+
+
+def gci_figure_names(cost):
+    present = set()
+    for code in CODES:
+        present |= set(cost.get("uncertainty", {}).get("per_code", {}).get(code, {}))
+    return [n for n in GCI_FIGURES if n in present] + sorted(n for n in present if n.startswith("pressure_plateau_"))
 
 
 def figure_gci(cost, name, out):
@@ -265,15 +273,14 @@ def main(out_dir):
         figures.append(("cost_overflow.png", "Final overflow-volume error against wall time (log-log)"))
     figure_fronts(cost, os.path.join(out_dir, "fronts.png"))
     figures.append(("fronts.png", "front_x(t) of every run; the reference drawn thick"))
-    for name in GCI_FIGURES:
-        if any(name in cost.get("uncertainty", {}).get("per_code", {}).get(code, {}) for code in CODES):
-            f = "gci_%s.png" % name
-            figure_gci(cost, name, os.path.join(out_dir, f))
-            figures.append((f, "%s against resolution; dashed: extrapolated value; bar: GCI_fine on the finest run" % name))
-            f = "cost_own_%s.png" % name
-            if figure_cost_own(cost, name, os.path.join(out_dir, f)):
-                figures.append((f, "%s: each run's error against its own code's extrapolated value, against wall time"
-                                % name))
+    for name in gci_figure_names(cost):
+        f = "gci_%s.png" % name
+        figure_gci(cost, name, os.path.join(out_dir, f))
+        figures.append((f, "%s against resolution; dashed: extrapolated value; bar: GCI_fine on the finest run" % name))
+        f = "cost_own_%s.png" % name
+        if figure_cost_own(cost, name, os.path.join(out_dir, f)):
+            figures.append((f, "%s: each run's error against its own code's extrapolated value, against wall time"
+                            % name))
     gci_table, between_table = gci_rows(cost)
     stages = cost.get("mps_finest_stages")
     if stages:

@@ -316,6 +316,24 @@ TEST(PressureMetrics, FromRunDirectoriesAgainstTheExperimentAndBetweenTheCodes) 
       std::string::npos);
 }
 
+TEST(PressureMetrics, EachSensorsScalarsAreThoseTheMetricsReport) {
+  // The scalars a convergence study takes per sensor: interFoam's plateau is MPS's plus its offset, its
+  // peak the metric's, its first impact earlier than MPS's; P2 never reaches the impact level.
+  const Runs r = syntheticRuns(testDir("scalars"));
+  const auto metrics = mpsv::compare::pressureMetrics(r.scene, r.mps, r.foam);
+  const auto mps = mpsv::compare::runSensorScalars(r.scene, r.mps);
+  const auto foam = mpsv::compare::runSensorScalars(r.scene, r.foam);
+  ASSERT_EQ(foam.size(), 2u);
+  EXPECT_EQ(foam[0].first, "P1");
+  EXPECT_EQ(foam[1].first, "P2");
+  EXPECT_NEAR(foam[0].second.plateau - mps[0].second.plateau, 0.02, 1e-6);  // other output times: 2e-8 apart
+  EXPECT_NEAR(foam[0].second.peak, find(metrics, "pressure_peak", "interFoam", "P1").value, 1e-12);
+  ASSERT_TRUE(foam[0].second.impact && mps[0].second.impact);
+  EXPECT_NEAR(*mps[0].second.impact - *foam[0].second.impact,
+              find(metrics, "pressure_impact_time", "interFoam", "P1").value, 2e-3);
+  EXPECT_FALSE(foam[1].second.impact);
+}
+
 TEST(PressureMetrics, ARunWithoutPressureCsvIsAnErrorNamingTheDirectoryAndFile) {
   const auto dir = testDir("missing");
   const Runs r = syntheticRuns(dir, false);
