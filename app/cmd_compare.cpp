@@ -94,7 +94,7 @@ int runCompare(const CompareOptions& o) {
     if (!junit) throw std::runtime_error(fmt::format("--junit {}: cannot write the file", o.junit));
   }
 
-  const auto pairs = compare::exportSnapshotPairs(o.mps, o.foam, out, o.snapshots);
+  const auto pairs = compare::exportSnapshotPairs(o.mps, o.foam, out, o.snapshots, scene.comparison.snapshot_times);
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& p : pairs)
     snaps.push_back(
@@ -162,7 +162,10 @@ const RegisterCommand registration{
       sub.add_option("--mps", o->mps, "MPS run directory")->required()->check(CLI::ExistingDirectory);
       sub.add_option("--foam", o->foam, "interFoam run directory")->required()->check(CLI::ExistingDirectory);
       sub.add_option("--out", o->out, "report directory")->required();
-      sub.add_option("--snapshots", o->snapshots, "side-by-side snapshots in the report")->capture_default_str();
+      sub.add_option("--snapshots", o->snapshots,
+                     "side-by-side snapshots in the report, spread over the run (where the scene sets no "
+                     "comparison.snapshot_times)")
+          ->capture_default_str();
       sub.add_flag("--force", o->force, "overwrite an existing report directory");
       sub.add_option("--uncertainty", o->uncertainty,
                      "a convergence study's cost.json (study-cost): between-code differences beside the combined "

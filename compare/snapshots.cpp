@@ -27,22 +27,30 @@ std::vector<std::pair<double, std::filesystem::path>> readPvd(const std::filesys
 
 std::vector<SnapshotPair> exportSnapshotPairs(const std::filesystem::path& mps_dir,
                                               const std::filesystem::path& foam_dir, const std::filesystem::path& out,
-                                              int count) {
+                                              int count, const std::vector<double>& times) {
   std::vector<SnapshotPair> pairs;
   const auto mps = readPvd(mps_dir / "particles.pvd");
-  const auto times = foam::listTimes(foam_dir, "alpha.water");
-  if (mps.empty() || times.empty() || count <= 0) return pairs;
+  const auto foam_times = foam::listTimes(foam_dir, "alpha.water");
+  if (mps.empty() || foam_times.empty() || (count <= 0 && times.empty())) return pairs;
   const foam::PolyMesh mesh = foam::readPolyMesh(foam_dir / "constant" / "polyMesh");
   const std::size_t n = mps.size();
-  for (int k = 0; k < count; ++k) {
-    // Evenly spread over the run, the last snapshot always included.
-    const std::size_t pick = count == 1 ? n - 1 : (n - 1) * static_cast<std::size_t>(k + 1) / count;
+  std::vector<std::size_t> picks;
+  for (const double t : times) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (std::abs(mps[k].first - t) < std::abs(mps[best].first - t)) best = k;
+    picks.push_back(best);
+  }
+  // Without times: evenly spread over the run, the last snapshot always included.
+  for (int k = 0; times.empty() && k < count; ++k)
+    picks.push_back(count == 1 ? n - 1 : (n - 1) * static_cast<std::size_t>(k + 1) / count);
+  for (const std::size_t pick : picks) {
     if (!pairs.empty() && pairs.back().mps_vtu == mps[pick].second) continue;
     SnapshotPair p;
     p.t_mps = mps[pick].first;
     p.mps_vtu = mps[pick].second;
-    const foam::TimeDir* best = &times.front();
-    for (const auto& t : times)
+    const foam::TimeDir* best = &foam_times.front();
+    for (const auto& t : foam_times)
       if (std::abs(t.time - p.t_mps) < std::abs(best->time - p.t_mps)) best = &t;
     p.t_foam = best->time;
     const auto alpha = foam::readScalarField(best->path / "alpha.water", mesh.cells);

@@ -18,11 +18,12 @@ struct SnapshotPair {
 // (time, file) of the .pvd index of an MPS run, files resolved against the run directory.
 std::vector<std::pair<double, std::filesystem::path>> readPvd(const std::filesystem::path& pvd);
 
-// Picks up to `count` MPS snapshots spread over the run (the last one included) and, for each, the interFoam
-// time directory nearest in time; writes its cell centres and alpha.water to out/foam_alpha_<k>.csv.
+// Picks the MPS snapshots nearest to `times` (the scene's comparison.snapshot_times), or, where it is empty, up to
+// `count` spread over the run (the last one included), and for each the interFoam time directory nearest in time;
+// writes its cell centres and alpha.water to out/foam_alpha_<k>.csv. A snapshot picked twice is drawn once.
 // A serial case is read from constant/polyMesh and the time directories.
 std::vector<SnapshotPair> exportSnapshotPairs(const std::filesystem::path& mps_dir,
                                               const std::filesystem::path& foam_dir, const std::filesystem::path& out,
-                                              int count);
+                                              int count, const std::vector<double>& times = {});
 
 }  // namespace mpsv::compare

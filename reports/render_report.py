@@ -106,8 +106,10 @@ def figure_snapshots(inputs, out):
         tri.set_mask(edges > 1.6 * cell)
         # alpha.water as a field, so that a smeared mixture (alpha < 0.5) stays visible; the 0.5 contour on top.
         alpha = np.clip(cells["alpha"], 0.0, 1.0)
-        field = ax.tricontourf(tri, alpha, levels=np.linspace(0.0, 1.0, 21), cmap="Blues", vmin=0.0, vmax=1.0,
-                               zorder=1)
+        # The top level a hair above 1: a triangle whose corners all sit at exactly 1 (the bulk of the water) lies on
+        # the last level and would be left unfilled.
+        levels = np.append(np.linspace(0.0, 1.0, 21)[:-1], 1.0 + 1e-9)
+        field = ax.tricontourf(tri, alpha, levels=levels, cmap="Blues", vmin=0.0, vmax=1.0, zorder=1)
         ax.tricontour(tri, alpha, levels=[0.5], colors=[FOAM_COLOUR], linewidths=0.8, zorder=3)
         bar = fig.colorbar(field, ax=ax, fraction=0.03, pad=0.02, ticks=[0.0, 0.5, 1.0])
         bar.set_label("alpha.water", fontsize=7)

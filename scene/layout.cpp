@@ -147,7 +147,13 @@ std::vector<TableDeclaration> makeLayout() {
        parser,
        "how the codes are compared",
        {S::point("front_window", "a time range [t0, t1] in s with 0 <= t0 < t1 for the front_x comparison", "s")
-            .optionalKey("the whole run")}},
+            .optionalKey("the whole run"),
+        S::numberList("snapshot_times",
+                      "a list [t, ...] of the report's side-by-side snapshot times (each drawn at the written "
+                      "snapshot nearest to it)",
+                      "s")
+            .range(0.0, 1e6)
+            .optionalKey("spread evenly over the run")}},
       {"comparison.pressure",
        parser,
        "how wall pressures are compared, in T = t sqrt(g/H) and P = p / (rho g H)",

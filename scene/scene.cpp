@@ -478,6 +478,7 @@ void readComparison(TableReader& root, Scene& s) {
   const SettingValues v = r.read(layout("comparison"));
   if (v.has("front_window"))
     s.comparison.front_window = readWindow(r, v, "front_window", "a time range [t0, t1] in s with 0 <= t0 < t1");
+  if (v.has("snapshot_times")) s.comparison.snapshot_times = v.numberList("snapshot_times");
   if (r.has("pressure")) {
     auto rp = r.table("pressure");
     const SettingValues p = rp.read(layout("comparison.pressure"));

@@ -132,6 +132,7 @@ struct PressureComparison {
 
 struct Comparison {
   std::optional<std::pair<double, double>> front_window;  // time range [s] of the front_x comparison
+  std::vector<double> snapshot_times;                      // s: the report's snapshots; empty: spread over the run
   std::optional<PressureComparison> pressure;
 };
 

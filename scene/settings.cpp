@@ -24,6 +24,8 @@ const char* settingTypeName(SettingType t) {
       return "[[x, y], ...]";
     case SettingType::TextList:
       return "[string, ...]";
+    case SettingType::NumberList:
+      return "[number, ...]";
   }
   return "?";
 }
@@ -59,6 +61,11 @@ std::string valueText(const SettingValue& v) {
           for (const auto& s : x) parts.push_back("\"" + s + "\"");
           return fmt::format("[{}]", fmt::join(parts, ", "));
         }
+        if constexpr (std::is_same_v<T, std::vector<double>>) {
+          std::vector<std::string> parts;
+          for (double d : x) parts.push_back(formatNumber(d));
+          return fmt::format("[{}]", fmt::join(parts, ", "));
+        }
       },
       v);
 }
@@ -86,6 +93,9 @@ SettingSpec SettingSpec::polyline(std::string key, std::string meaning, std::siz
 }
 SettingSpec SettingSpec::textList(std::string key, std::string meaning) {
   return make(std::move(key), SettingType::TextList, std::move(meaning), "");
+}
+SettingSpec SettingSpec::numberList(std::string key, std::string meaning, std::string unit) {
+  return make(std::move(key), SettingType::NumberList, std::move(meaning), std::move(unit));
 }
 
 SettingSpec& SettingSpec::range(double lo_, double hi_) {
@@ -168,6 +178,9 @@ const std::vector<Vec2>& SettingValues::polyline(const std::string& key) const {
 }
 const std::vector<std::string>& SettingValues::textList(const std::string& key) const {
   return std::get<std::vector<std::string>>(at(key));
+}
+const std::vector<double>& SettingValues::numberList(const std::string& key) const {
+  return std::get<std::vector<double>>(at(key));
 }
 
 std::vector<std::pair<std::string, std::string>> SettingValues::listing() const {

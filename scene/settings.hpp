@@ -16,11 +16,12 @@
 
 namespace mpsv {
 
-enum class SettingType { Number, Integer, Text, Flag, Point, Polyline, TextList };
+enum class SettingType { Number, Integer, Text, Flag, Point, Polyline, TextList, NumberList };
 const char* settingTypeName(SettingType t);
 
 using SettingValue =
-    std::variant<double, std::int64_t, std::string, bool, Vec2, std::vector<Vec2>, std::vector<std::string>>;
+    std::variant<double, std::int64_t, std::string, bool, Vec2, std::vector<Vec2>, std::vector<std::string>,
+                 std::vector<double>>;
 
 // One key of one table. Built with the named constructors and chained setters:
 //   SettingSpec::number("restitution", "a coefficient of restitution").range(0.0, 1.0).byDefault(0.2)
@@ -46,6 +47,8 @@ struct SettingSpec {
   static SettingSpec point(std::string key, std::string meaning, std::string unit = "m");
   static SettingSpec polyline(std::string key, std::string meaning, std::size_t min_points);
   static SettingSpec textList(std::string key, std::string meaning);
+  // A list of numbers, each within the spec's range.
+  static SettingSpec numberList(std::string key, std::string meaning, std::string unit = "");
 
   SettingSpec& range(double lo_, double hi_);
   SettingSpec& above(double lo_);  // lo < value (open below)
@@ -78,6 +81,7 @@ class SettingValues {
   Vec2 point(const std::string& key) const;
   const std::vector<Vec2>& polyline(const std::string& key) const;
   const std::vector<std::string>& textList(const std::string& key) const;
+  const std::vector<double>& numberList(const std::string& key) const;
 
   const std::string& table() const { return table_; }
   const std::vector<SettingSpec>& specs() const { return specs_; }

@@ -124,8 +124,10 @@ class TableReader {
     if (!spec.choices.empty())
       out += " (one of: " + range + ")";
     else if (!range.empty())
-      out += (std::isfinite(spec.lo) && std::isfinite(spec.hi)) ? " in " + range : " " + range;
-    if (!spec.unit.empty() && spec.type == SettingType::Number) out += " " + spec.unit;
+      out += std::string(spec.type == SettingType::NumberList ? ", each" : "") +
+             ((std::isfinite(spec.lo) && std::isfinite(spec.hi)) ? " in " + range : " " + range);
+    if (!spec.unit.empty() && (spec.type == SettingType::Number || spec.type == SettingType::NumberList))
+      out += " " + spec.unit;
     return out;
   }
 
@@ -209,6 +211,19 @@ class TableReader {
         for (const auto& e : *arr) {
           if (!e.is_string()) fail(spec.key, exp, node);
           out.push_back(e.as_string()->get());
+        }
+        return out;
+      }
+      case SettingType::NumberList: {
+        const auto* arr = node->as_array();
+        if (arr == nullptr) fail(spec.key, exp, node);
+        std::vector<double> out;
+        for (const auto& e : *arr) {
+          std::optional<double> v;
+          if (e.is_floating_point()) v = e.as_floating_point()->get();
+          if (e.is_integer()) v = static_cast<double>(e.as_integer()->get());
+          if (!v || !spec.inRange(*v)) fail(spec.key, exp, node);
+          out.push_back(*v);
         }
         return out;
       }

@@ -233,4 +233,14 @@ TEST(Scene, AnUnknownFoamSolverNamesTheFileKeyAndChoices) {
   EXPECT_EQ(parseScene(base(), kFile, {{"foam.solver", "interIsoFoam"}}).foam.solver, "interIsoFoam");
 }
 
+TEST(Scene, SnapshotTimesAreAListOfTimesAndAnythingElseNamesTheKey) {
+  const Scene s = parseScene(base() + "[comparison]\nsnapshot_times = [0.5, 1, 0.25]\n", kFile);
+  EXPECT_EQ(s.comparison.snapshot_times, (std::vector<double>{0.5, 1.0, 0.25}));
+  EXPECT_TRUE(parseScene(base(), kFile).comparison.snapshot_times.empty());
+  EXPECT_ERROR(base() + "[comparison]\nsnapshot_times = [0.5, \"late\"]\n", "key 'comparison.snapshot_times'",
+               "each in [0, 1e+06] s");
+  EXPECT_ERROR(base() + "[comparison]\nsnapshot_times = [-0.5]\n", "key 'comparison.snapshot_times'");
+  EXPECT_ERROR(base() + "[comparison]\nsnapshot_times = 0.5\n", "key 'comparison.snapshot_times'", "a list [t, ...]");
+}
+
 TEST(Scene, MissingFileIsAnError) { EXPECT_THROW(loadScene("/nonexistent/scene.toml"), SceneError); }
