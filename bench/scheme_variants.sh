@@ -1,5 +1,6 @@
 # The MPS scheme variants the scheme benchmarks run (bench/schemes.sh, bench/schemes_impact.sh), sourced by
-# both: the source study's standard scheme, and each entry as "name|--set assignments" changing only the named parts.
+# both: the source study's standard scheme, each entry as "name|--set assignments" changing only the named parts,
+# and the loop that runs them.
 standard="mps.pressure_source.scheme=pnd mps.pressure_gradient.scheme=min mps.laplacian.scheme=standard mps.surface_condition.scheme=particle_centres"
 schemes=(
   "standard|"
@@ -14,3 +15,30 @@ schemes=(
   "surface_l0/2|mps.surface_condition.scheme=half_spacing_out"
   "HS+ECS_lat+l0/2|mps.pressure_source.scheme=hs_ecs_lattice mps.surface_condition.scheme=half_spacing_out"
 )
+
+# Runs one interFoam reference (unless OUT/foam holds a finished one) and then every variant, all in this run: for
+# each, `mpsverify mps` at l0 and `mpsverify compare` against the reference into OUT/<name>, then
+# `report_row DIR NAME BASE` prints its row (BASE: the standard scheme's wall time, empty for the standard itself).
+# The caller sets bin, scene, out, threads, l0, cell and the arrays foam_args, mps_args and compare_args, and
+# defines report_row.
+run_scheme_variants() {
+  mkdir -p "$out"
+  if [ ! -f "$out/foam/run.json" ]; then
+    "$bin" foam "$scene" --out "$out/foam" --force --quiet "${foam_args[@]}" --set foam.cell="$cell" \
+      > "$out/foam.log" 2>&1 || { echo "interFoam run failed: $out/foam.log"; exit 1; }
+  fi
+  local base="" entry name sets dir s
+  for entry in "${schemes[@]}"; do
+    name=${entry%%|*}
+    sets=""
+    for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
+    dir="$out/$(echo "$name" | tr '+/' '__')"
+    # shellcheck disable=SC2086
+    OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet --set mps.l0="$l0" \
+      "${mps_args[@]}" $sets > "$dir.log" 2>&1
+    "$bin" compare --scene "$scene" --mps "$dir" --foam "$out/foam" --out "$dir.compare" --force "${compare_args[@]}" \
+      > "$dir.compare.log" 2>&1
+    report_row "$dir" "$name" "$base"
+    [ -n "$base" ] || base=$(/usr/bin/python3 -c "import json;print(json.load(open('$dir/run.json'))['wall_seconds'])")
+  done
+}

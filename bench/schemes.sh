@@ -13,25 +13,14 @@ l0=${3:-0.00365}
 cell=${4:-0.00365}
 bin=build/app/mpsverify
 scene=scenes/dam_break.toml
-mkdir -p "$out"
-if [ ! -f "$out/foam/run.json" ]; then
-  "$bin" foam "$scene" --out "$out/foam" --force --quiet --set foam.cell="$cell" > "$out/foam.log" 2>&1 ||
-    { echo "interFoam run failed: $out/foam.log"; exit 1; }
-fi
+foam_args=()
+mps_args=(--set time.end=0.2588)
+compare_args=(--set mps.l0="$l0")
 source bench/scheme_variants.sh
-printf "%-16s %8s %7s %8s %8s %8s %9s %9s  %s\n" scheme wall_s steps ppe_it "mean|dT|" rms_dT front_rms front_max status
-base=""
-for entry in "${schemes[@]}"; do
-  name=${entry%%|*}
-  sets=""
-  for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
-  dir="$out/$(echo "$name" | tr '+/' '__')"
-  # shellcheck disable=SC2086
-  OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet --set mps.l0="$l0" \
-    --set time.end=0.2588 $sets > "$dir.log" 2>&1
-  "$bin" compare --scene "$scene" --set mps.l0="$l0" --mps "$dir" --foam "$out/foam" --out "$dir.compare" --force \
-    > "$dir.compare.log" 2>&1
-  /usr/bin/python3 - "$dir" "$name" "$base" <<'PY'
+
+# One row per variant: name, its numbers or how it stopped, and the wall-time ratio to the standard.
+report_row() {
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
 import json, sys
 d, name, base = sys.argv[1], sys.argv[2], sys.argv[3]
 run = json.load(open(d + "/run.json"))
@@ -54,5 +43,7 @@ print("%-16s %8.2f %7d %8.1f %8.3f %8.3f %8.2f%% %8.2f%%  %s%s" % (name, run["wa
       run["ppe"]["mean_iterations"], value("front_arrival_mean", "mps"), value("front_arrival_rms", "mps"),
       100 * value("front_rms_relative"), 100 * value("front_max_relative"), status, ratio))
 PY
-  [ -n "$base" ] || base=$(/usr/bin/python3 -c "import json;print(json.load(open('$dir/run.json'))['wall_seconds'])")
-done
+}
+
+printf "%-16s %8s %7s %8s %8s %8s %9s %9s  %s\n" scheme wall_s steps ppe_it "mean|dT|" rms_dT front_rms front_max status
+run_scheme_variants

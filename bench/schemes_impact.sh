@@ -14,25 +14,14 @@ l0=${3:-0.015}
 cell=${4:-0.03}
 bin=build/app/mpsverify
 scene=scenes/dam_break_impact.toml
-mkdir -p "$out"
-if [ ! -f "$out/foam/run.json" ]; then
-  "$bin" foam "$scene" --out "$out/foam" --force --quiet --np 2 --set foam.cell="$cell" > "$out/foam.log" 2>&1 ||
-    { echo "interFoam run failed: $out/foam.log"; exit 1; }
-fi
+foam_args=(--np 2)
+mps_args=()
+compare_args=(--snapshots 0)
 source bench/scheme_variants.sh
-printf "%-16s %8s %7s %9s %8s %8s %7s %8s %8s  %s\n" scheme wall_s steps plateau rms_exp noise peak "|dT_imp|" rms_foam status
-base=""
-for entry in "${schemes[@]}"; do
-  name=${entry%%|*}
-  sets=""
-  for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
-  dir="$out/$(echo "$name" | tr '+/' '__')"
-  # shellcheck disable=SC2086
-  OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet --set mps.l0="$l0" \
-    $sets > "$dir.log" 2>&1
-  "$bin" compare --scene "$scene" --mps "$dir" --foam "$out/foam" --out "$dir.compare" --force --snapshots 0 \
-    > "$dir.compare.log" 2>&1
-  /usr/bin/python3 - "$dir" "$name" "$base" <<'PY'
+
+# One row per variant: name, its numbers or how it stopped, and the wall-time ratio to the standard.
+report_row() {
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
 import json, sys
 d, name, base = sys.argv[1], sys.argv[2], sys.argv[3]
 run = json.load(open(d + "/run.json"))
@@ -57,5 +46,7 @@ print("%-16s %8.2f %7d %8.1f%% %8.3f %8.3f %7.3f %8.3f %8.3f  %s%s" % (name, run
       value("pressure_peak"), value("pressure_impact_time"), value("pressure_rms_between", "mps vs interFoam"),
       status, ratio))
 PY
-  [ -n "$base" ] || base=$(/usr/bin/python3 -c "import json;print(json.load(open('$dir/run.json'))['wall_seconds'])")
-done
+}
+
+printf "%-16s %8s %7s %9s %8s %8s %7s %8s %8s  %s\n" scheme wall_s steps plateau rms_exp noise peak "|dT_imp|" rms_foam status
+run_scheme_variants
