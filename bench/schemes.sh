@@ -21,20 +21,16 @@ source bench/scheme_variants.sh
 # One row per variant: name, its numbers or how it stopped, and the wall-time ratio to the standard.
 report_row() {
   /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
-import json, sys
+import sys
+sys.path.insert(0, "bench")
+from scheme_row import load
 d, name, base = sys.argv[1], sys.argv[2], sys.argv[3]
-run = json.load(open(d + "/run.json"))
-try:
-    metrics = json.load(open(d + ".compare/metrics.json"))["metrics"]
-except (OSError, ValueError, KeyError):
-    metrics = []
+run, metrics, ratio, status = load(d, base)
 def value(metric, code=None):
     for m in metrics:
         if m.get("name") == metric and (code is None or m.get("code") == code):
             return m.get("value")
     return float("nan")
-ratio = "" if not base else " (%.2fx)" % (run["wall_seconds"] / float(base))
-status = run.get("status", "?")
 if status != "completed":  # the metrics of a stopped run cover only its first moments: not shown
     print("%-16s %8.2f %7d %8.1f %8s %8s %9s %9s  %s: %s%s" % (name, run["wall_seconds"], run["steps"],
           run["ppe"]["mean_iterations"], "-", "-", "-", "-", status, run.get("failure", "")[:100], ratio))

@@ -22,21 +22,17 @@ source bench/scheme_variants.sh
 # One row per variant: name, its numbers or how it stopped, and the wall-time ratio to the standard.
 report_row() {
   /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
-import json, sys
+import sys
+sys.path.insert(0, "bench")
+from scheme_row import load
 d, name, base = sys.argv[1], sys.argv[2], sys.argv[3]
-run = json.load(open(d + "/run.json"))
-try:
-    metrics = json.load(open(d + ".compare/metrics.json"))["metrics"]
-except (OSError, ValueError, KeyError):
-    metrics = []
+run, metrics, ratio, status = load(d, base)
 def value(metric, code="mps", probe="P1"):
     for m in metrics:
         if m.get("name") == metric and m.get("code") == code and m.get("probe") == probe:
             v = m.get("value")
             return float("nan") if v is None else v
     return float("nan")
-ratio = "" if not base else " (%.2fx)" % (run["wall_seconds"] / float(base))
-status = run.get("status", "?")
 if status != "completed":
     print("%-16s %8.2f %7d %s: %s%s" % (name, run["wall_seconds"], run["steps"], status,
           run.get("failure", "")[:100], ratio))
