@@ -70,6 +70,13 @@ int countWithin(const double* __restrict x, const double* __restrict y, int begi
   return count;
 }
 
+// The pair's geometry from the current positions: x_j - x_i and its length.
+void setGeometry(Neighbour& nb, const Particles& p, long i) {
+  nb.dx = p.x[nb.j] - p.x[i];
+  nb.dy = p.y[nb.j] - p.y[i];
+  nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
+}
+
 }  // namespace
 
 void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
@@ -118,12 +125,7 @@ void refreshGeometry(const Particles& p, NeighbourList& list) {
   const auto n = static_cast<long>(p.size());
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < n; ++il) {
-    for (int k = list.start[il]; k < list.start[il + 1]; ++k) {
-      Neighbour& nb = list.pairs[k];
-      nb.dx = p.x[nb.j] - p.x[il];
-      nb.dy = p.y[nb.j] - p.y[il];
-      nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
-    }
+    for (int k = list.start[il]; k < list.start[il + 1]; ++k) setGeometry(list.pairs[k], p, il);
   }
 }
 
@@ -134,20 +136,15 @@ void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vecto
     refreshGeometry(p, list);
     return;
   }
-  auto update = [&](Neighbour& nb, std::size_t i) {
-    nb.dx = p.x[nb.j] - p.x[i];
-    nb.dy = p.y[nb.j] - p.y[i];
-    nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
-  };
   for (const int m : moved) {
     if (static_cast<std::size_t>(m) + 1 >= list.start.size()) continue;
     for (int k = list.start[m]; k < list.start[m + 1]; ++k) {
       Neighbour& nb = list.pairs[k];
-      update(nb, static_cast<std::size_t>(m));
+      setGeometry(nb, p, m);
       const int i = nb.j;  // the same pair in i's row (none when i is a dummy, which has no row)
       for (int q = list.start[i]; q < list.start[i + 1]; ++q)
         if (list.pairs[q].j == m) {
-          update(list.pairs[q], static_cast<std::size_t>(i));
+          setGeometry(list.pairs[q], p, i);
           break;
         }
     }

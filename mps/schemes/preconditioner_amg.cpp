@@ -24,7 +24,7 @@ class SceneAmg final : public SmoothedAggregationAmg {
                                 "rebuild the hierarchy sooner once a solve takes more than this many times the CG "
                                 "iterations of the first solve after its build")
                 .range(1.0, 100.0)
-                .byDefault(2.0)};
+                .byDefault(AmgOptions{}.rebuild_growth)};
   }
 };
 
