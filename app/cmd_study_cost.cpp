@@ -3,8 +3,8 @@
 // program, in DIR/runs/<name>, one after the other so that no two runs share the cores), takes the finest
 // interFoam run as the reference and measures every run against it with the comparator's own metrics
 // (compare/metrics: front_x RMS relative difference, overflow volume) and against Martin & Moyce where the
-// scene has that reference. Resumable: a run whose run.json says it completed, made by the same command line,
-// is not run again; the command line does not know the solver's version, so after changing a solver pass
+// scene has that reference. Resumable: a run whose run.json says it completed, made by the same command line from
+// the same scene text, is not run again; neither knows the solver's version, so after changing a solver pass
 // --rerun mps (or interFoam). Writes DIR/cost.csv and DIR/cost.json; reports/render_cost.py turns them into
 // cost.md, the self-contained cost.html and the figures.
 #include <fmt/format.h>
@@ -15,6 +15,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -54,6 +55,7 @@ struct Run {
   std::string name;
   fs::path dir;
   std::string command;
+  std::string scene_hash;  // of the scene file's text: an edited scene is not the scene the run was made from
 };
 
 double parseLevel(const std::string& level, const Scene& scene) {
@@ -107,10 +109,19 @@ bool runCompleted(const fs::path& dir) {
 
 fs::path recordOf(const fs::path& out, const Run& r) { return out / "logs" / (r.name + ".json"); }
 
-// Done when it completed and was made by this very command line (a changed --set must not be reused).
+// Done when it completed and was made by this very command line from this very scene text (a changed --set or an
+// edited scene file must not be reused).
 bool alreadyDone(const fs::path& out, const Run& r) {
   const json record = readJsonFile(recordOf(out, r));
-  return runCompleted(r.dir) && record.is_object() && record.value("command", "") == r.command;
+  return runCompleted(r.dir) && record.is_object() && record.value("command", "") == r.command &&
+         record.value("scene_hash", "") == r.scene_hash;
+}
+
+std::string sceneHash(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return fmt::format("{:016x}", std::hash<std::string>{}(text.str()));
 }
 
 std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::path& out) {
@@ -118,10 +129,11 @@ std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::pa
   std::string sets;
   for (const auto& s : o.scene.sets) sets += " --set " + shellQuote(s);
   const std::string scene_file = shellQuote(fs::absolute(o.scene.scene).string());
+  const std::string scene_hash = sceneHash(o.scene.scene);
   std::vector<Run> runs;
   auto add = [&](const std::string& code, const std::vector<std::string>& levels) {
     for (const auto& level : levels) {
-      Run r{code, level, parseLevel(level, scene), "", {}, ""};
+      Run r{code, level, parseLevel(level, scene), "", {}, "", scene_hash};
       r.name = fmt::format("{}_{:.4g}mm", code == "mps" ? "mps" : "foam", r.size * 1e3);
       r.dir = out / "runs" / r.name;
       const std::string dir = shellQuote(fs::absolute(r.dir).string());
@@ -155,7 +167,10 @@ void execute(const fs::path& out, const Run& r, std::size_t k, std::size_t total
   }
   fmt::print("study-cost: running {} ({}/{})\n", r.name, k + 1, total);
   std::fflush(stdout);
-  json record = {{"command", r.command}, {"started", utcNow()}, {"load_average_before", loadAverage()}};
+  json record = {{"command", r.command},
+                 {"scene_hash", r.scene_hash},
+                 {"started", utcNow()},
+                 {"load_average_before", loadAverage()}};
   const int status = runShell(r.command + " > " + shellQuote((out / "logs" / (r.name + ".log")).string()) + " 2>&1");
   record["finished"] = utcNow();
   record["load_average_after"] = loadAverage();

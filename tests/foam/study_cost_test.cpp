@@ -183,3 +183,45 @@ TEST(StudyCost, BadLevelStopsBeforeAnyRun) {
   EXPECT_NE(r.output.find("L/x"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "runs"));
 }
+
+// A finished run is reused only for the scene text it was made from: the same command line on an edited scene file
+// runs again.
+TEST(StudyCost, EditedSceneFileRunsAgain) {
+  MPSV_REQUIRE_OPENFOAM();
+  const auto dir = outputDir("study_cost_edited_scene");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.toml";
+  {
+    std::stringstream text;
+    text << std::ifstream(sceneFile("dam_break.toml")).rdbuf();
+    std::string copy = text.str();
+    const std::string relative = "\"../reference/";
+    for (auto at = copy.find(relative); at != std::string::npos; at = copy.find(relative, at))
+      copy.replace(at, relative.size(), fmt::format("\"{}/", (fs::path(MPSV_SOURCE_DIR) / "reference").string()));
+    std::ofstream(scene) << copy;
+  }
+  auto study = [&](const std::string& suffix) {
+    return shell(fmt::format("'{}' study-cost '{}' --out '{}' --set time.end=0.02 --mps-levels L/10 --foam-levels L/10",
+                             MPSV_BINARY, scene.string(), (dir / "study").string()),
+                 fs::path(dir.string() + suffix));
+  };
+  const auto first = study(".first.out");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const auto same = study(".same.out");
+  ASSERT_EQ(same.status, 0) << same.output;
+  EXPECT_NE(same.output.find("mps_14.6mm already completed"), std::string::npos) << same.output;
+  EXPECT_EQ(same.output.find("running"), std::string::npos) << same.output;
+
+  std::stringstream text;
+  text << std::ifstream(scene).rdbuf();
+  std::string edited = text.str();
+  const auto at = edited.find("courant = 0.2");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, std::string("courant = 0.2").size(), "courant = 0.15");
+  std::ofstream(scene) << edited;
+  const auto after_edit = study(".edited.out");
+  ASSERT_EQ(after_edit.status, 0) << after_edit.output;
+  for (const char* name : {"mps_14.6mm", "foam_14.6mm"})
+    EXPECT_NE(after_edit.output.find(fmt::format("running {}", name)), std::string::npos) << after_edit.output;
+}
