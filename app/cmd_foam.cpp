@@ -179,7 +179,7 @@ int runFoam(const FoamOptions& o) {
   if (!scene.probes.pressure.empty()) run["crosscheck"]["wall_pressure"] = foam::writePressureSeries(dir, scene);
   // Every step, from the function objects: alpha in [0, 1], and the water in the mesh plus what left over the top.
   const auto bounds = foam::readAlphaBounds(dir);
-  const auto water = foam::readWaterBalance(dir, v0, g.depth);
+  const auto water = foam::readWaterBalance(dir, v0, g.depth, foam::alphaFluxOf(scene.foam.solver).volume_per_step);
   if (bounds) run["alpha_bounds"] = bounds->toJson();
   if (water) run["water_balance"] = water->toJson();
   writeJson(dir / contract::kRunFile, run);

@@ -121,7 +121,7 @@ Comparison compareRuns(const Scene& scene, const RunData& mps, const RunData& fo
       if (r->series.has("reservoir_level_volume") && r->series.has("reservoir_level_interface")) {
         const double lv = r->series.at("reservoir_level_volume").back();
         const double li = r->series.at("reservoir_level_interface").back();
-        c.metrics.push_back({"reservoir_level_gap", r->code, std::abs(li - lv), std::nullopt,
+        c.metrics.push_back({"reservoir_level_gap", r->code, std::abs(li - lv), toleranceOf(scene, "reservoir_level_gap"),
                              fmt::format("|level of the alpha = 0.5 surface - water volume / width| in the reservoir "
                                          "at t = {:.4g} s: {:.4g} m vs {:.4g} m",
                                          r->series.at("t").back(), li, lv)});

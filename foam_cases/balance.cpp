@@ -48,11 +48,12 @@ nlohmann::json WaterBalance::toJson() const {
           {"steps", steps},
           {"definition",
            "|V(t) + Q(t) - V(0)| / V(0) at every step, V = volIntegrate(alpha.water) (waterVolume), Q = time "
-           "integral of sum(alphaPhi0.water) over the atmosphere patch (atmosphereOutflow); m2 per unit width"}};
+           "integral of the summed alpha flux the solver advanced alpha with (alphaPhi0.water in interFoam, dVf_ per "
+           "step in interIsoFoam) over the atmosphere patch (atmosphereOutflow); m2 per unit width"}};
 }
 
-std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_dir, double initial_volume,
-                                             double depth) {
+std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_dir, double initial_volume, double depth,
+                                             bool flux_is_volume_per_step) {
   const auto volume = readFunctionObject(case_dir, "waterVolume", "volFieldValue.dat", 0);
   const auto flux = readFunctionObject(case_dir, "atmosphereOutflow", "surfaceFieldValue.dat", 0);
   if (volume.empty() || flux.empty() || !(initial_volume > 0) || !(depth > 0)) return std::nullopt;
@@ -60,7 +61,7 @@ std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_d
   std::map<double, std::pair<double, double>> through;  // t -> (cumulative out, cumulative in) [m3]
   double t_prev = 0.0, out = 0.0, in = 0.0;
   for (const auto& [t, f] : flux) {
-    const double dt = t - t_prev;
+    const double dt = flux_is_volume_per_step ? 1.0 : t - t_prev;
     (f > 0 ? out : in) += std::abs(f) * dt;
     through[t] = {out, in};
     t_prev = t;

@@ -3,7 +3,7 @@
 //
 // The balance counts the water that leaves over the open top: V(t) + Q(t) = V(0), where V is the water volume
 // in the mesh (volIntegrate of alpha.water) and Q the outflow through the atmosphere patch, the time integral of
-// the summed alpha flux there (alphaPhi0.water, the flux MULES advanced alpha with). Q is integrated with each
+// the summed alpha flux there (the flux the solver advanced alpha with: case_writer.hpp, alphaFluxOf). Q is integrated with each
 // step's own deltaT (the difference of consecutive times), as interFoam's Euler step uses it. The walls carry no
 // flux, so what is left, |V + Q - V(0)| / V(0), is the solver's own conservation error.
 #pragma once
@@ -41,8 +41,9 @@ struct WaterBalance {
 };
 
 // `initial_volume` per unit width (series.csv's first fluid_volume, from the initial fields); nullopt when the
-// case has no waterVolume or atmosphereOutflow output.
+// case has no waterVolume or atmosphereOutflow output. `flux_is_volume_per_step`: the outflow file holds each
+// step's volume (isoAdvector's dVf_), not a rate (MULES' alphaPhi0.water).
 std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_dir, double initial_volume,
-                                             double depth);
+                                             double depth, bool flux_is_volume_per_step = false);
 
 }  // namespace mpsv::foam

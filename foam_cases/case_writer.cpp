@@ -108,7 +108,7 @@ std::string bedExtentsObject(const Scene& s) {
 }
 
 // The every-step measures of the volume balance and the boundedness (foam_cases/balance.hpp).
-std::string balanceObjects(double depth) {
+std::string balanceObjects(double depth, const std::string& solver) {
   return fmt::format(R"(
     // Water volume of the whole domain [m3 for a depth of {0} m] at every time step: the volume balance
     // (foam_cases/balance.hpp), and the cross-check of series.csv at the output times.
@@ -125,8 +125,8 @@ std::string balanceObjects(double depth) {
         writeInterval   1;
     }}
 
-    // Water leaving over the open top at every time step: the summed alpha flux that MULES advanced alpha with
-    // (m3/s, positive outward), integrated over time by the balance.
+    // Water leaving over the open top at every time step: the summed alpha flux that the solver advanced alpha
+    // with (positive outward; a rate or the step's volume, case_writer.hpp), summed over the steps by the balance.
     atmosphereOutflow
     {{
         type            surfaceFieldValue;
@@ -154,7 +154,7 @@ std::string balanceObjects(double depth) {
         writeInterval   1;
     }}
 )",
-                     num(depth), kTopPatch, kAlphaFlux);
+                     num(depth), kTopPatch, alphaFluxOf(solver).field);
 }
 
 std::string reservoirObject(const Scene& s) {
@@ -208,7 +208,7 @@ std::string pressureObjects(const Scene& s) {
 
 // The function objects of the cross-check (OpenFOAM's own measures, independent of compare/).
 std::string functionObjects(const Scene& s, double depth) {
-  std::string f = seriesFieldsObject(s) + bedExtentsObject(s) + balanceObjects(depth);
+  std::string f = seriesFieldsObject(s) + bedExtentsObject(s) + balanceObjects(depth, s.foam.solver);
   if (s.probes.reservoir) f += reservoirObject(s);
   if (!s.probes.pressure.empty()) f += pressureObjects(s);
   return f;

@@ -63,8 +63,15 @@ inline constexpr const char* kTopPatch = "atmosphere";
 inline constexpr const char* kEmptyPatch = "frontAndBack";
 inline constexpr const char* kReservoirZone = "reservoir";
 inline constexpr const char* kFluidSet = "fluid";
-// interFoam's flux of alpha.water through the faces (the one MULES advanced alpha with).
-inline constexpr const char* kAlphaFlux = "alphaPhi0.water";
+// The face flux of alpha.water that the solver advanced alpha with, as the field it registers: interFoam's MULES
+// flux alphaPhi0.water (m3/s), interIsoFoam's isoAdvector volume crossing each face in the step, dVf_ (m3).
+struct AlphaFlux {
+  const char* field;
+  bool volume_per_step;  // dVf_: summed as it is, not multiplied by the step
+};
+inline AlphaFlux alphaFluxOf(const std::string& solver) {
+  return solver == "interIsoFoam" ? AlphaFlux{"dVf_", true} : AlphaFlux{"alphaPhi0.water", false};
+}
 // The wall pressure sensors: each sensor's face zone (system/topoSetDict.sensors) and the surfaceFieldValue of
 // the area mean of p on it; the same of p on the atmosphere patch, the gauge reference.
 inline std::string sensorZone(const PressureSensor& s) { return "sensor_" + s.name; }

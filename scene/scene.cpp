@@ -560,6 +560,7 @@ const std::vector<std::string>& knownToleranceKeys() {
       "overflow_rms_relative",      // RMS difference of the overflow history, relative to its final value
       "volume_balance",             // |V(t) - V(0)| / V(0), per code
       "reservoir_mixed_share",      // share of the reservoir's water in cells with 0.1 < alpha < 0.9, per interFoam run
+      "reservoir_level_gap",        // |alpha = 0.5 level - water volume / width| in the reservoir [m], per interFoam run
       "pressure_impact_time",       // |T_code - T_exp| of the first impact, per sensor and code
       "pressure_plateau_relative",  // |mean P_code - mean P_exp| / mean P_exp over the plateau window
       "pressure_rms",               // RMS of filtered P_code - filtered P_exp over the window, per sensor and code

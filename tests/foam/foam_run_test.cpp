@@ -153,28 +153,30 @@ TEST(FoamRun, RunupCoarseVolumeBalanceAndOverflow) {
   EXPECT_NEAR(front, 1.1, 0.011);
 }
 
-// interIsoFoam (foam.solver) on the run-up at 20 mm: it completes, keeps the water volume and writes the
-// reservoir's mixture columns (compare/reservoir_mixture.hpp) after the measured ones.
-TEST(FoamRun, RunupWithInterIsoFoamCompletesBalancedWithTheReservoirColumns) {
+// The run-up scene runs interIsoFoam; interFoam stays a scene choice (foam.solver). At 20 mm each completes,
+// keeps the water volume and writes the reservoir's mixture columns (compare/reservoir_mixture.hpp).
+TEST(FoamRun, RunupWithEitherSolverCompletesBalancedWithTheReservoirColumns) {
   MPSV_REQUIRE_OPENFOAM();
-  if (!onPath("interIsoFoam")) GTEST_SKIP() << "interIsoFoam is not installed";
-  const fs::path dir = outputDir("runup_iso_20mm");
-  const auto r = runFoam(sceneFile("runup.toml"), dir, "--set foam.cell=0.02 --set foam.solver=interIsoFoam");
-  ASSERT_EQ(r.status, 0) << r.output;
-  ASSERT_TRUE(fs::exists(dir / "log.interIsoFoam"));
-  const auto run = readJson(dir / "run.json");
-  EXPECT_EQ(run["status"], "completed");
-  auto s = readCsv(dir / "series.csv");
-  for (const char* column : {"reservoir_mixed_share", "reservoir_level_volume", "reservoir_level_interface"})
-    ASSERT_EQ(s.count(column), 1u) << column;
-  const double v0 = s["fluid_volume"].front();
-  double worst = 0.0;
-  for (double v : s["fluid_volume"]) worst = std::max(worst, std::abs(v - v0) / v0);
-  EXPECT_LE(worst, 0.005);
-  EXPECT_GT(s["overflow_volume"].back(), 0.05 * v0);
-  for (double share : s["reservoir_mixed_share"]) {
-    EXPECT_GE(share, 0.0);
-    EXPECT_LE(share, 1.0);
+  for (const std::string solver : {"interIsoFoam", "interFoam"}) {
+    if (!onPath(solver)) GTEST_SKIP() << solver << " is not installed";
+    const fs::path dir = outputDir("runup_20mm_" + solver);
+    const auto r = runFoam(sceneFile("runup.toml"), dir, "--set foam.cell=0.02 --set foam.solver=" + solver);
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(fs::exists(dir / ("log." + solver)));
+    const auto run = readJson(dir / "run.json");
+    EXPECT_EQ(run["status"], "completed");
+    auto s = readCsv(dir / "series.csv");
+    for (const char* column : {"reservoir_mixed_share", "reservoir_level_volume", "reservoir_level_interface"})
+      ASSERT_EQ(s.count(column), 1u) << column;
+    const double v0 = s["fluid_volume"].front();
+    double worst = 0.0;
+    for (double v : s["fluid_volume"]) worst = std::max(worst, std::abs(v - v0) / v0);
+    EXPECT_LE(worst, 0.005) << solver;
+    EXPECT_GT(s["overflow_volume"].back(), 0.05 * v0) << solver;
+    for (double share : s["reservoir_mixed_share"]) {
+      EXPECT_GE(share, 0.0);
+      EXPECT_LE(share, 1.0);
+    }
   }
 }
 
@@ -286,8 +288,9 @@ TEST(FoamRun, CourantBlowUpIsCaughtEvenWhenTheSolverCarriesOn) {
 
 TEST(FoamRun, SigtermStopsTheSolverToo) {
   MPSV_REQUIRE_OPENFOAM();
-  // SIGTERM to mpsverify while interFoam runs: it passes the signal on, reports the interruption with the
+  // SIGTERM to mpsverify while the scene's solver runs: it passes the signal on, reports the interruption with the
   // simulated time and the log, exits non-zero, and leaves no solver process behind.
+  const std::string solver_name = mpsv::loadScene(sceneFile("runup.toml")).foam.solver;
   const fs::path dir = outputDir("interrupted");
   fs::remove_all(dir);
   const fs::path out = outputDir("interrupted.out");
@@ -302,7 +305,7 @@ TEST(FoamRun, SigtermStopsTheSolverToo) {
     _exit(127);
   }
   // Wait until the solver has taken steps.
-  const auto log = dir / "log.interFoam";
+  const auto log = dir / ("log." + solver_name);
   for (int k = 0; k < 600; ++k) {
     std::ifstream in(log);
     std::stringstream ss;
@@ -320,7 +323,7 @@ TEST(FoamRun, SigtermStopsTheSolverToo) {
   ss << in.rdbuf();
   const std::string msg = ss.str();
   EXPECT_NE(msg.find("interrupted by signal 15"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("log.interFoam"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("log." + solver_name), std::string::npos) << msg;
   // The solver's PID from its log: gone.
   std::ifstream lin(log);
   std::string line;
@@ -333,7 +336,7 @@ TEST(FoamRun, SigtermStopsTheSolverToo) {
     gone = kill(static_cast<pid_t>(solver), 0) != 0;
     if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  EXPECT_TRUE(gone) << "interFoam (pid " << solver << ") still runs";
+  EXPECT_TRUE(gone) << solver_name << " (pid " << solver << ") still runs";
   EXPECT_EQ(readJson(dir / "run.json")["status"], "failed");
 }
 

@@ -100,7 +100,7 @@ TEST(FoamGenerator, FluidSideOfTheRunupWall) {
 }
 
 TEST(FoamGenerator, WritesACompleteCase) {
-  const auto s = scene("runup.toml", {{"foam.cell", "0.01"}, {"time.end", "2.5"}});
+  const auto s = scene("runup.toml", {{"foam.cell", "0.01"}, {"time.end", "2.5"}, {"foam.solver", "interFoam"}});
   const fs::path dir = foamtest::outputDir("generator_case");
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -136,6 +136,23 @@ TEST(FoamGenerator, WritesACompleteCase) {
   EXPECT_NE(slurp(dir / "system/decomposeParDict").find("numberOfSubdomains 2;"), std::string::npos);
   EXPECT_NE(slurp(dir / "constant/g").find("(0 -9.81 0)"), std::string::npos);
   EXPECT_EQ(plan.fluidCells(), 150 * 60 - 2245);
+}
+
+// interIsoFoam advances alpha with isoAdvector: its alpha controls, and the outflow of the balance is summed over
+// isoAdvector's own flux field.
+TEST(FoamGenerator, InterIsoFoamCaseCountsIsoAdvectorsFlux) {
+  const auto s = scene("runup.toml", {{"foam.cell", "0.02"}, {"foam.solver", "interIsoFoam"}});
+  const fs::path dir = foamtest::outputDir("generator_iso_case");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  foam::writeCase(s, dir);
+  const std::string control = slurp(dir / "system/controlDict");
+  EXPECT_NE(control.find("application     interIsoFoam;"), std::string::npos) << control;
+  EXPECT_NE(control.find("fields          (dVf_);"), std::string::npos) << control;
+  EXPECT_EQ(control.find("alphaPhi0.water"), std::string::npos) << control;
+  const std::string solution = slurp(dir / "system/fvSolution");
+  EXPECT_NE(solution.find("isoFaceTol"), std::string::npos) << solution;
+  EXPECT_EQ(solution.find("nLimiterIter"), std::string::npos) << solution;
 }
 
 TEST(FoamGenerator, PoolsBecomeSetFieldsBoxes) {

@@ -20,7 +20,8 @@ void write(const fs::path& file, const std::string& text) {
 
 // A case with three steps (t = 0.1, 0.3, 0.4: deltaT 0.1, 0.2, 0.1) on a mesh 0.5 m deep; V0 = 2 m2 per unit
 // width (1 m3). 0.05 m3/s leaves during the second step (0.01 m3) and the mesh holds 0.99 m3 after it.
-fs::path syntheticCase(const std::string& name, double last_volume) {
+fs::path syntheticCase(const std::string& name, double last_volume,
+                       const std::string& outflow_rows = "0.1\t0.0\n0.3\t0.05\n0.4\t0.0\n") {
   const fs::path dir = fs::path(MPSV_TEST_OUTPUT) / "foam_balance" / name;
   fs::remove_all(dir);
   write(dir / "postProcessing/alphaBounds/0/fieldMinMax.dat",
@@ -31,8 +32,7 @@ fs::path syntheticCase(const std::string& name, double last_volume) {
         "0.1\t1.0\n0.3\t0.99\n0.4\t" +
             std::to_string(last_volume) + "\n");
   write(dir / "postProcessing/atmosphereOutflow/0/surfaceFieldValue.dat",
-        "# Region type : patch atmosphere\n# Time          \tsum(alphaPhi0.water)\n"
-        "0.1\t0.0\n0.3\t0.05\n0.4\t0.0\n");
+        "# Region type : patch atmosphere\n# Time          \tsum(alphaPhi0.water)\n" + outflow_rows);
   return dir;
 }
 
@@ -58,6 +58,15 @@ TEST(FoamBalance, OutflowOverTheTopClosesTheBalance) {
   EXPECT_NEAR(w->max_change, 0.01, 1e-15);  // the mesh alone lost 1 %
   EXPECT_NEAR(w->max_error, 0.0, 1e-15);    // all of it over the top
   EXPECT_DOUBLE_EQ(w->inflow, 0.0);
+}
+
+// isoAdvector's flux is the volume that crossed each face in the step (dVf_): summed as it is.
+TEST(FoamBalance, OutflowAsVolumePerStepIsSummedWithoutTheStep) {
+  const auto w = foam::readWaterBalance(syntheticCase("per_step", 0.99, "0.1\t0.0\n0.3\t0.01\n0.4\t0.0\n"), 2.0, 0.5,
+                                        /*flux_is_volume_per_step=*/true);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NEAR(w->outflow, 0.02, 1e-15);  // 0.01 m3 / 0.5 m
+  EXPECT_NEAR(w->max_error, 0.0, 1e-15);
 }
 
 TEST(FoamBalance, ALossTheOutflowDoesNotExplainShows) {
