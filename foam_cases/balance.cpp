@@ -61,8 +61,8 @@ std::optional<WaterBalance> readWaterBalance(const std::filesystem::path& case_d
   std::map<double, std::pair<double, double>> through;  // t -> (cumulative out, cumulative in) [m3]
   double t_prev = 0.0, out = 0.0, in = 0.0;
   for (const auto& [t, f] : flux) {
-    const double dt = flux_is_volume_per_step ? 1.0 : t - t_prev;
-    (f > 0 ? out : in) += std::abs(f) * dt;
+    const double step_volume = flux_is_volume_per_step ? std::abs(f) : std::abs(f) * (t - t_prev);
+    (f > 0 ? out : in) += step_volume;
     through[t] = {out, in};
     t_prev = t;
   }

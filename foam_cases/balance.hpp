@@ -3,9 +3,10 @@
 //
 // The balance counts the water that leaves over the open top: V(t) + Q(t) = V(0), where V is the water volume
 // in the mesh (volIntegrate of alpha.water) and Q the outflow through the atmosphere patch, the time integral of
-// the summed alpha flux there (the flux the solver advanced alpha with: case_writer.hpp, alphaFluxOf). Q is integrated with each
-// step's own deltaT (the difference of consecutive times), as interFoam's Euler step uses it. The walls carry no
-// flux, so what is left, |V + Q - V(0)| / V(0), is the solver's own conservation error.
+// the summed alpha flux there (the flux the solver advanced alpha with: case_writer.hpp, alphaFluxOf). A rate is
+// integrated with each step's own deltaT (the difference of consecutive times), as interFoam's Euler step uses
+// it; isoAdvector's volumes per step are summed. The walls carry no flux, so what is left, |V + Q - V(0)| / V(0),
+// is the solver's own conservation error.
 #pragma once
 
 #include <filesystem>
