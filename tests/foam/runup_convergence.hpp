@@ -1,0 +1,46 @@
+// The run-up convergence check of tests/long and tests/open: `mpsverify study-cost` on the pure-water run-up at
+// one column height, MPS over the given spacings and the cell code at 10, 7 and 5 mm; each code's final overflow
+// must have a grid-convergence estimate (Celik et al. 2008) and the two extrapolated overflows must lie within 5 %
+// of each other. Prints both codes' order, extrapolated q/q0 and GCI.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tests/foam/foam_test_util.hpp"
+
+namespace mpsv::foamtest {
+
+inline void expectRunupConvergedAndAgreeing(double height, const std::string& mps_levels) {
+  namespace fs = std::filesystem;
+  const fs::path dir = outputDir(fmt::format("runup_convergence_H{}", height));
+  const auto r = shell(fmt::format("'{}' study-cost '{}' --set column.height={} --mps-levels {} "
+                                   "--foam-levels 0.01,0.007,0.005 --threads 2 --np 2 --out '{}'",
+                                   MPSV_BINARY, sceneFile("runup.toml").string(), height, mps_levels, dir.string()),
+                       fs::path(dir.string() + ".out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::cout << r.output;
+  const auto cost = readJson(dir / "cost.json");
+  const auto& per_code = cost["uncertainty"]["per_code"];
+  const double q0 = 0.4 * height;
+  double extrapolated[2] = {NAN, NAN};
+  int k = 0;
+  for (const std::string code : {"mps", "interFoam"}) {
+    const auto& g = per_code[code]["overflow_final"];
+    std::cout << fmt::format("H = {} m, {}: {}, p = {}, extrapolated q/q0 = {}, GCI_fine = {}\n", height, code,
+                             g["convergence"].get<std::string>(), g["order"].dump(),
+                             g["phi_ext21"].is_number() ? fmt::format("{:.4f}", g["phi_ext21"].get<double>() / q0)
+                                                        : std::string("none"),
+                             g["gci_fine21"].dump());
+    EXPECT_TRUE(g["has_estimate"].get<bool>()) << code << ": " << g["message"].get<std::string>();
+    if (g["phi_ext21"].is_number()) extrapolated[k] = g["phi_ext21"].get<double>();
+    ++k;
+  }
+  ASSERT_TRUE(std::isfinite(extrapolated[0]) && std::isfinite(extrapolated[1]));
+  EXPECT_LE(std::abs(extrapolated[0] - extrapolated[1]) / extrapolated[1], 0.05)
+      << "extrapolated overflow: MPS " << extrapolated[0] << " m2, cell code " << extrapolated[1] << " m2";
+}
+
+}  // namespace mpsv::foamtest
