@@ -59,8 +59,7 @@ int measure(const MeasureOptions& o) {
       ++end;
     }
     const auto m = compare::measureParticles(sample, scene.probes);
-    series << fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", t[begin], m.front_x, m.overflow_volume,
-                          m.overflow_sand_volume, m.height_left, m.fluid_volume, end - begin);
+    series << compare::particleSeriesColumns(t[begin], m) << ',' << end - begin << '\n';
     largest = std::max<long>(largest, static_cast<long>(end - begin));
     ++outputs;
     begin = end;

@@ -2,6 +2,7 @@
 // (docs/architecture.md: "the comparator owns them"). Both codes' series are computed through these functions.
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -39,6 +40,10 @@ double distanceToPolyline(Vec2 p, const std::vector<Vec2>& line);
 // lies half a spacing beyond the last particle centre, so front_x = max x of touching main-body particles
 // + l0/2. height_left = max y + l0/2 of main-body particles whose centre lies within l0 of the height wall.
 SampleMeasures measureParticles(const ParticleSample& sample, const Probes& probes);
+
+// The measured columns of a particle run's series.csv row (contract::kMeasuredColumns, no trailing comma), as
+// every particle run writes them: the MPS solver and `mpsverify measure`.
+std::string particleSeriesColumns(double t, const SampleMeasures& m);
 
 // Cells of a 2D finite-volume mesh at one time (interFoam): centres, areas per unit width, alpha.water, the
 // internal faces as pairs of cells (for connectivity) and the cell size h.

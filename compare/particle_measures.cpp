@@ -1,4 +1,6 @@
 // Front, column height and overflow for particle data (see definitions.hpp).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -128,6 +130,11 @@ SampleMeasures measureParticles(const ParticleSample& sample, const Probes& prob
     m.height_left = top + 0.5 * l0 - bed_y;
   }
   return m;
+}
+
+std::string particleSeriesColumns(double t, const SampleMeasures& m) {
+  return fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", t, m.front_x, m.overflow_volume,
+                     m.overflow_sand_volume, m.height_left, m.fluid_volume);
 }
 
 }  // namespace mpsv::compare

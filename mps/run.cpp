@@ -192,12 +192,11 @@ nlohmann::json runMps(Simulation& sim, const std::filesystem::path& out, const R
     const compare::ParticleSample sample = sampleOf(sim);
     const auto m = compare::measureParticles(sample, scene.probes);
     const auto& tot = sim.totals();
-    const std::string row =
-        fmt::format("{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{},{:.4g},{:.4g},{},{},{:.10g}\n",
-                    sim.time(), m.front_x, m.overflow_volume, m.overflow_sand_volume, m.height_left, m.fluid_volume,
-                    tot.lost_water + tot.lost_sand, p.fluidCount(), sim.kineticEnergy(), sim.maxSpeed(), tot.steps,
-                    acc.dt, acc.steps ? static_cast<double>(acc.ppe_iterations) / acc.steps : 0.0, acc.surface,
-                    tot.wall_crossings, m.sand_volume);
+    const std::string row = fmt::format("{},{},{},{:.6g},{:.6g},{},{:.4g},{:.4g},{},{},{:.10g}\n",
+                                        compare::particleSeriesColumns(sim.time(), m), tot.lost_water + tot.lost_sand,
+                                        p.fluidCount(), sim.kineticEnergy(), sim.maxSpeed(), tot.steps, acc.dt,
+                                        acc.steps ? static_cast<double>(acc.ppe_iterations) / acc.steps : 0.0,
+                                        acc.surface, tot.wall_crossings, m.sand_volume);
     series << row;
     series.flush();
     progress_state.series_bytes += row.size();
