@@ -11,30 +11,15 @@
 namespace mpsv::mps {
 namespace {
 
-
 // y = M x, one row per iteration (y sized by the caller).
 void multiply(const CsrView& m, const Eigen::VectorXd& x, Eigen::VectorXd& y, team::Run run) {
-  const int* outer = m.outer;
-  const int* inner = m.inner;
-  const double* value = m.value;
-  team::forEach(run, m.rows, [&](long r) {
-    double s = 0.0;
-    for (int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * x[inner[p]];
-    y[r] = s;
-  });
+  team::forEach(run, m.rows, [&](long r) { y[r] = m.rowTimes(r, x.data()); });
 }
 
 // residual = b - A x (residual sized by the caller).
 void residualOf(const CsrView& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
                 team::Run run) {
-  const int* outer = a.outer;
-  const int* inner = a.inner;
-  const double* value = a.value;
-  team::forEach(run, a.rows, [&](long r) {
-    double s = b[r];
-    for (int p = outer[r]; p < outer[r + 1]; ++p) s -= value[p] * x[inner[p]];
-    residual[r] = s;
-  });
+  team::forEach(run, a.rows, [&](long r) { residual[r] = b[r] - a.rowTimes(r, x.data()); });
 }
 
 // The transpose, in parallel: each thread takes a contiguous block of rows, counts its entries per column, and
@@ -437,18 +422,13 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly: one loop for
   // what would otherwise take two, with the operations and their order of the plain sweeps.
   team::forEach(run, n, [&](long i) {
-    double s = b[i];
-    for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * (w[inner[p]] * b[inner[p]]);
+    const double awb = rowSum(outer[i], outer[i + 1], [&](int p) { return value[p] * (w[inner[p]] * b[inner[p]]); });
     x[i] = w[i] * b[i];
-    level.residual[i] = s;
+    level.residual[i] = b[i] - awb;
   });
   // Jacobi sweep x <- x + w (b - A x), out of place.
   auto sweep = [&] {
-    team::forEach(run, n, [&](long i) {
-      double s = b[i];
-      for (int p = outer[i]; p < outer[i + 1]; ++p) s -= value[p] * x[inner[p]];
-      level.swept[i] = x[i] + w[i] * s;
-    });
+    team::forEach(run, n, [&](long i) { level.swept[i] = x[i] + w[i] * (b[i] - a.rowTimes(i, x.data())); });
     team::once(run, [&] { x.swap(level.swept); });
   };
   for (int s = 1; s < options_.smoothing_sweeps; ++s) {
@@ -457,12 +437,8 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   }
   multiply(level.restriction, level.residual, level.coarse_rhs, run);
   coarseCorrection(l + 1, level.coarse_rhs, level.coarse_x, run);
-  const CsrMatrix& pm = level.prolongation;
-  team::forEach(run, n, [&](long i) {  // x += P e, the coarse correction
-    double s = 0.0;
-    for (int p = pm.outer[i]; p < pm.outer[i + 1]; ++p) s += pm.value[p] * level.coarse_x[pm.inner[p]];
-    x[i] += s;
-  });
+  const CsrView prolongation = level.prolongation.view();
+  team::forEach(run, n, [&](long i) { x[i] += prolongation.rowTimes(i, level.coarse_x.data()); });  // x += P e
   for (int s = 0; s < options_.smoothing_sweeps; ++s) sweep();
 }
 
@@ -488,7 +464,9 @@ void SmoothedAggregationAmg::coarseCorrection(std::size_t l, const Eigen::Vector
   }
 }
 
-void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const { cycle(0, r, z, team::Run::Shared); }
+void SmoothedAggregationAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+  cycle(0, r, z, team::Run::Shared);
+}
 
 double SmoothedAggregationAmg::operatorComplexity() const {
   if (level_nonzeros_.empty() || level_nonzeros_.front() == 0) return 1.0;

@@ -13,7 +13,7 @@ namespace {
 // a checkpoint resumes on the machine (and build) that wrote it, which is what an interrupted run needs.
 constexpr char kMagic[8] = {'M', 'P', 'S', 'V', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrderProbe = 0x01020304;
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 
 class Writer {
  public:
@@ -145,7 +145,9 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.put(s.neighbour_builds);
   w.put(s.x_built), w.put(s.y_built);
   w.put(s.neighbours.cutoff);
+  w.put(s.neighbours.near_radius);
   w.put(s.neighbours.start);
+  w.put(s.neighbours.near_end);
   std::vector<int> partners(s.neighbours.pairs.size());  // the geometry is recomputed before every use
   for (std::size_t k = 0; k < partners.size(); ++k) partners[k] = s.neighbours.pairs[k].j;
   w.put(partners);
@@ -198,7 +200,9 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
   s.neighbour_builds = r.get<long>();
   r.get(s.x_built), r.get(s.y_built);
   s.neighbours.cutoff = r.get<double>();
+  s.neighbours.near_radius = r.get<double>();
   r.get(s.neighbours.start);
+  r.get(s.neighbours.near_end);
   std::vector<int> partners;
   r.get(partners);
   s.neighbours.pairs.resize(partners.size());

@@ -8,6 +8,24 @@
 
 namespace mpsv::mps {
 
+// The sum of term(k) over k in [begin, end) in four interleaved partial sums, added pairwise at the end. A single
+// running sum makes each row of a sparse product one chain of dependent additions (four cycles each, about 30 per
+// row); four independent chains let the additions overlap. The order is fixed, so the sum is the same whatever the
+// thread count.
+template <class Term>
+inline double rowSum(int begin, int end, Term&& term) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = begin;
+  for (; k + 4 <= end; k += 4) {
+    s0 += term(k);
+    s1 += term(k + 1);
+    s2 += term(k + 2);
+    s3 += term(k + 3);
+  }
+  for (; k < end; ++k) s0 += term(k);
+  return (s0 + s1) + (s2 + s3);
+}
+
 // A read-only view of a matrix in compressed rows; the storage belongs to someone else.
 struct CsrView {
   long rows = 0, cols = 0;
@@ -15,6 +33,10 @@ struct CsrView {
   const int* inner = nullptr;
   const double* value = nullptr;
   long nonZeros() const { return rows > 0 ? outer[rows] : 0; }
+  // Row r of this matrix times x.
+  double rowTimes(long r, const double* x) const {
+    return rowSum(outer[r], outer[r + 1], [&](int k) { return value[k] * x[inner[k]]; });
+  }
 };
 
 // A matrix in compressed rows that owns its storage.

@@ -7,9 +7,10 @@ namespace mpsv::mps {
 namespace {
 
 // Particles sorted by cell (a counting sort, stable in particle index) with their positions copied in that order,
-// so that the candidates of a particle, the three cells of each of three grid rows, are three contiguous runs of
-// the copied arrays: the distance tests stream through memory and vectorise. The candidates come cell by cell, row
-// by row, in particle order within a cell, the same order whatever the thread count.
+// so that the candidates of a particle, the five cells of each of five grid rows, are five contiguous runs of the
+// copied arrays: the distance tests stream through memory and vectorise. Cells of half the cutoff: the 5 x 5 block
+// (6.25 cutoff^2) holds 30 % fewer candidates than a 3 x 3 block of cutoff-sized cells (9 cutoff^2). The candidates
+// come cell by cell, row by row, in particle order within a cell, the same order whatever the thread count.
 struct CellGrid {
   double x0 = 0, y0 = 0, h = 1;
   int nx = 1, ny = 1;
@@ -20,9 +21,11 @@ struct CellGrid {
   int cellX(double px) const { return std::clamp(static_cast<int>((px - x0) / h), 0, nx - 1); }
   int cellY(double py) const { return std::clamp(static_cast<int>((py - y0) / h), 0, ny - 1); }
 
+  static constexpr int kReach = 2;  // cells per cutoff
+
   void build(const Particles& p, double cutoff) {
     const std::size_t n = p.size();
-    h = cutoff;
+    h = cutoff / kReach;
     const auto [xmin, xmax] = std::minmax_element(p.x.begin(), p.x.end());
     const auto [ymin, ymax] = std::minmax_element(p.y.begin(), p.y.end());
     x0 = *xmin;
@@ -48,26 +51,31 @@ struct CellGrid {
     }
   }
 
-  // The runs [begin, end) of sorted candidates around (px, py): one per grid row of the 3 x 3 block.
+  // The runs [begin, end) of sorted candidates around (px, py): one per grid row of the block.
   template <class Run>
   void forEachRun(double px, double py, Run&& run) const {
     const int cx = cellX(px), cy = cellY(py);
-    const int x_lo = std::max(0, cx - 1), x_hi = std::min(nx - 1, cx + 1);
-    for (int yy = std::max(0, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy)
+    const int x_lo = std::max(0, cx - kReach), x_hi = std::min(nx - 1, cx + kReach);
+    for (int yy = std::max(0, cy - kReach); yy <= std::min(ny - 1, cy + kReach); ++yy)
       run(cell_start[yy * nx + x_lo], cell_start[yy * nx + x_hi + 1]);
   }
 };
 
-// How many of the points k in [begin, end) lie closer than sqrt(c2) to (xi, yi); a plain loop that vectorises.
-int countWithin(const double* __restrict x, const double* __restrict y, int begin, int end, double xi, double yi,
-                double c2) {
-  int count = 0;
-#pragma omp simd reduction(+ : count)
+// How many of the points k in [begin, end) lie closer than sqrt(c2) to (xi, yi), and how many closer than
+// sqrt(near2); a plain loop that vectorises.
+void countWithin(const double* __restrict x, const double* __restrict y, int begin, int end, double xi, double yi,
+                 double c2, double near2, int& count, int& near) {
+  // Counted in doubles, exact far beyond any row's length: the comparison masks add as doubles in vector registers.
+  double all = 0.0, close = 0.0;
+#pragma omp simd reduction(+ : all, close)
   for (int k = begin; k < end; ++k) {
     const double dx = x[k] - xi, dy = y[k] - yi;
-    count += dx * dx + dy * dy < c2 ? 1 : 0;
+    const double r2 = dx * dx + dy * dy;
+    all += r2 < c2 ? 1.0 : 0.0;
+    close += r2 < near2 ? 1.0 : 0.0;
   }
-  return count;
+  count += static_cast<int>(all);
+  near += static_cast<int>(close);
 }
 
 // The pair's geometry from the current positions: x_j - x_i and its length.
@@ -79,43 +87,55 @@ void setGeometry(Neighbour& nb, const Particles& p, long i) {
 
 }  // namespace
 
-void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out) {
+void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, double near_radius, double skin) {
   const std::size_t n = p.size();
   out.cutoff = cutoff;
+  out.near_radius = std::max(near_radius, 0.0);
+  const double near_cutoff = out.near_radius > 0.0 ? std::min(out.near_radius + skin, cutoff) : 0.0;
   out.start.assign(n + 1, 0);
+  out.near_end.assign(n, 0);
   if (n == 0) {
     out.pairs.clear();
     return;
   }
   CellGrid grid;
   grid.build(p, cutoff);
-  const double c2 = cutoff * cutoff;
+  const double c2 = cutoff * cutoff, near2 = near_cutoff * near_cutoff;
+  const int self_near = near_cutoff > 0.0 ? 1 : 0;  // the particle itself, at distance 0
   const auto ni = static_cast<long>(n);
 
-  // Pass 1: count; pass 2: fill. Both parallel, no atomics.
+  // Pass 1: count (the near part in near_end, for now a count); pass 2: fill. Both parallel, no atomics.
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (p.kind[i] == Kind::Dummy) continue;
     const double xi = p.x[i], yi = p.y[i];
-    int count = 0;
-    grid.forEachRun(xi, yi, [&](int begin, int end) { count += countWithin(grid.x.data(), grid.y.data(), begin, end, xi, yi, c2); });
-    out.start[i + 1] = std::max(0, count - 1);  // less the particle itself, at distance 0
+    int count = 0, near = 0;
+    grid.forEachRun(xi, yi, [&](int begin, int end) {
+      countWithin(grid.x.data(), grid.y.data(), begin, end, xi, yi, c2, near2, count, near);
+    });
+    out.start[i + 1] = std::max(0, count - 1);
+    out.near_end[i] = std::max(0, near - self_near);
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.pairs.resize(static_cast<std::size_t>(out.start[n]));
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
+    out.near_end[i] += out.start[i];
     if (p.kind[i] == Kind::Dummy) continue;
     const double xi = p.x[i], yi = p.y[i];
-    Neighbour* next = out.pairs.data() + out.start[i];
+    Neighbour* near_next = out.pairs.data() + out.start[i];
+    Neighbour* far_next = out.pairs.data() + out.near_end[i];
     grid.forEachRun(xi, yi, [&](int begin, int end) {
       for (int k = begin; k < end; ++k) {
         const double dx = grid.x[k] - xi, dy = grid.y[k] - yi;
         const double r2 = dx * dx + dy * dy;
         const int j = grid.order[k];
-        if (r2 < c2 && j != static_cast<int>(i)) *next++ = {j, dx, dy, std::sqrt(r2)};
+        if (r2 < c2 && j != static_cast<int>(i)) {
+          Neighbour*& next = r2 < near2 ? near_next : far_next;
+          *next++ = {j, dx, dy, std::sqrt(r2)};
+        }
       }
     });
   }
@@ -154,6 +174,8 @@ void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vecto
 void buildNeighboursBruteForce(const Particles& p, double cutoff, NeighbourList& out) {
   const std::size_t n = p.size();
   out.cutoff = cutoff;
+  out.near_radius = 0.0;
+  out.near_end.clear();
   out.start.assign(n + 1, 0);
   out.pairs.clear();
   for (std::size_t i = 0; i < n; ++i) {

@@ -21,19 +21,33 @@ struct Neighbour {
   double r;
 };
 
+// Each row starts with its near part, the pairs that were closer than the build's near cutoff: the operators of the
+// shorter radius (number density, gradient, source, collision; about half the pairs at re = 2.1 and 3.1 l0) read
+// only that part. Within each part the pairs keep the search's order.
 struct NeighbourList {
-  std::vector<int> start;  // neighbours of i: [start[i], start[i+1])
+  std::vector<int> start;     // neighbours of i: [start[i], start[i+1])
+  std::vector<int> near_end;  // its near part: [start[i], near_end[i])
   std::vector<Neighbour> pairs;
   double cutoff = 0.0;
+  // Every pair now closer than this lies in the near part of its row, which holds the pairs closer than
+  // near_radius + skin at the build (a list is used until some particle has moved half its skin, so no pair has
+  // closed by more than the skin since).
+  double near_radius = 0.0;
 
   const Neighbour* begin(std::size_t i) const { return pairs.data() + start[i]; }
   const Neighbour* end(std::size_t i) const { return pairs.data() + start[i + 1]; }
+  // The end of the part of row i that holds every pair closer than `radius`.
+  const Neighbour* end(std::size_t i, double radius) const {
+    return radius <= near_radius ? pairs.data() + near_end[i] : end(i);
+  }
   std::size_t count(std::size_t i) const { return static_cast<std::size_t>(start[i + 1] - start[i]); }
 };
 
-// Neighbours within `cutoff` of every particle. Dummy particles get no list of their own (they appear only as
-// neighbours of others): nothing is computed at a dummy particle.
-void buildNeighbours(const Particles& particles, double cutoff, NeighbourList& out);
+// Neighbours within `cutoff` of every particle, those within near_radius + skin first in each row (none when
+// near_radius is 0); `skin` is what the caller's rebuild rule allows the pairs to close by. Dummy particles get no
+// list of their own (they appear only as neighbours of others): nothing is computed at a dummy particle.
+void buildNeighbours(const Particles& particles, double cutoff, NeighbourList& out, double near_radius = 0.0,
+                     double skin = 0.0);
 
 // Same pairs, geometry recomputed from the current positions (after a small displacement such as a collision).
 void refreshGeometry(const Particles& particles, NeighbourList& list);

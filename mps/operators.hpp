@@ -34,6 +34,11 @@ Grad gradientAt(std::size_t i, const Particles& p, const NeighbourList& nl, cons
 double laplacianAt(std::size_t i, const Particles& p, const NeighbourList& nl, const std::vector<double>& phi,
                    double re, double n0, double lambda, Partners partners);
 
+// The Laplacian of the vector field (u, v) at particle i over every neighbour: laplacianAt of each component, in one
+// pass over the row (the same sums, each weight computed once).
+Grad vectorLaplacianAt(std::size_t i, const NeighbourList& nl, const std::vector<double>& u,
+                       const std::vector<double>& v, double re, double n0, double lambda);
+
 inline bool takesPart(const Particles& p, int j, Partners partners) {
   return partners == Partners::All || p.kind[j] != Kind::Dummy;
 }

@@ -32,14 +32,10 @@ double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<doubl
 
 // q = A p and the dot product p.q in one loop.
 double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& q, std::vector<double>& partial) {
-  const int* outer = a.outer;
-  const int* inner = a.inner;
-  const double* value = a.value;
   return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
     for (Eigen::Index r = begin; r < end; ++r) {
-      double s = 0.0;
-      for (int k = outer[r]; k < outer[r + 1]; ++k) s += value[k] * p[inner[k]];
+      const double s = a.rowTimes(r, p.data());
       q[r] = s;
       d += p[r] * s;
     }
@@ -69,9 +65,6 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
   const Eigen::Index n = b.size();
   std::vector<double> partial(chunksOf(n));
   Eigen::VectorXd r(n), z(n), p(n), q(n);
-  const int* outer = a.outer;
-  const int* inner = a.inner;
-  const double* value = a.value;
   // One team for the whole solve (mps/team.hpp). The scalars are private: every thread computes the same ones from
   // the same sums, so all take the same branches.
 #pragma omp parallel
@@ -83,11 +76,7 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
     if (b_norm2 == 0.0) {
       team::forEach(n, [&](long i) { x[i] = 0.0; });
     } else {
-      team::forEach(n, [&](long i) {  // r = b - A x
-        double s = 0.0;
-        for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
-        r[i] = b[i] - s;
-      });
+      team::forEach(n, [&](long i) { r[i] = b[i] - a.rowTimes(i, x.data()); });  // r = b - A x
       r_norm2 = dot(r, r, partial);
       if (r_norm2 > threshold2) {
         m.apply(r, z);

@@ -24,12 +24,23 @@ class PairCoefficient {
   double radius() const { return re_; }
   double operator()(int i, int j, double r) const {
     double c = model_ ? model_->coefficient(r) : a_ * weight(r, re_);
-    if (density_) c *= 2.0 * rho0_ / ((*density_)[i] + (*density_)[j]);  // multi_density only
+    if (density_) c *= densityFactor(i, j);
     return c;
+  }
+  // operator()(i, nb->j, nb->r) of every pair in [begin, end) of row i into c[0 ..].
+  void row(int i, const Neighbour* begin, const Neighbour* end, double* c) const {
+    if (model_)
+      model_->rowCoefficients(begin, end, c);
+    else
+      for (const Neighbour* nb = begin; nb != end; ++nb) c[nb - begin] = a_ * weight(nb->r, re_);
+    if (density_)
+      for (const Neighbour* nb = begin; nb != end; ++nb) c[nb - begin] *= densityFactor(i, nb->j);
   }
 
  private:
   double a_;
+  double densityFactor(int i, int j) const { return 2.0 * rho0_ / ((*density_)[i] + (*density_)[j]); }  // multi_density
+
   const LaplacianModel* model_;
   double re_, rho0_;
   const std::vector<double>* density_;
@@ -67,46 +78,56 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   outer.assign(m + 1, 0);
   rhs_.resize(m);
   solution_.resize(m);
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long r = 0; r < m; ++r) {
-    const int i = particle_of_[r];
-    int* inner = bounded_inner_.data();
-    double* values = bounded_values_.data();
-    const int row_begin = bound[r];
-    int pos = row_begin;
-    double diag = diag_extra;
-    // With an extrapolating surface condition the Dirichlet couplings are summed apart, in full and shared, and
-    // the condition decides per row which one the diagonal takes (mps/surface_condition.hpp).
-    double dirichlet = 0.0, dirichlet_shared = 0.0, coupling = 0.0;
-    for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
-      if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
-      const double c = coefficient(i, nb->j, nb->r);
-      const int col = unknown_of_[nb->j];
-      if (extrapolating) {
-        coupling += c;
-        if (col < 0) {
-          dirichlet += c;
-          dirichlet_shared += c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r);
-          continue;
+#pragma omp parallel
+  {
+    std::vector<double> row_coefficients;
+#pragma omp for schedule(dynamic, kParticleChunk)
+    for (long r = 0; r < m; ++r) {
+      const int i = particle_of_[r];
+      const Neighbour* const row_first = nl.begin(i);
+      const Neighbour* const row_last = nl.end(i, re);
+      row_coefficients.resize(static_cast<std::size_t>(row_last - row_first));
+      coefficient.row(i, row_first, row_last, row_coefficients.data());
+      int* inner = bounded_inner_.data();
+      double* values = bounded_values_.data();
+      const int row_begin = bound[r];
+      int pos = row_begin;
+      double diag = 0.0;  // the couplings; the compressibility term is added last
+      // With an extrapolating surface condition the Dirichlet couplings are summed apart, in full and shared, and
+      // the condition decides per row which one the diagonal takes (mps/surface_condition.hpp); a row that keeps
+      // p = 0 at the surface centres takes the sum of all its couplings in list order, the standard row's diagonal
+      // bit for bit.
+      double dirichlet = 0.0, dirichlet_shared = 0.0, coupling = 0.0;
+      for (const Neighbour* nb = row_first; nb != row_last; ++nb) {
+        if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
+        const double c = row_coefficients[nb - row_first];
+        const int col = unknown_of_[nb->j];
+        if (extrapolating) {
+          coupling += c;
+          if (col < 0) {
+            dirichlet += c;
+            dirichlet_shared += c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r);
+            continue;
+          }
         }
+        diag += c;
+        if (col < 0) continue;  // a surface neighbour: p = 0 at its centre
+        inner[pos] = col;
+        values[pos] = -c;
+        ++pos;
       }
-      diag += c;
-      if (col < 0) continue;  // a surface neighbour: p = 0 at its centre
-      inner[pos] = col;
-      values[pos] = -c;
-      ++pos;
+      if (extrapolating) {
+        const bool shared = surface->extrapolatesRow(dirichlet, coupling);
+        diag = shared ? diag + dirichlet_shared : coupling;
+        shared_row_[r] = shared;
+      }
+      inner[pos] = static_cast<int>(r);
+      values[pos] = diag + diag_extra;
+      // Left in neighbour-list order (mps/csr.hpp).
+      outer[r + 1] = pos + 1 - row_begin;
+      rhs_[r] = source[i];
+      solution_[r] = p.p[i];
     }
-    if (extrapolating) {
-      const bool shared = surface->extrapolatesRow(dirichlet, coupling);
-      diag += shared ? dirichlet_shared : dirichlet;
-      shared_row_[r] = shared;
-    }
-    inner[pos] = static_cast<int>(r);
-    values[pos] = diag;
-    // Left in neighbour-list order (mps/csr.hpp).
-    outer[r + 1] = pos + 1 - row_begin;
-    rhs_[r] = source[i];
-    solution_[r] = p.p[i];
   }
   for (long r = 0; r < m; ++r) outer[r + 1] += outer[r];
   // Packed into the matrix's own storage, whose capacity is reused from step to step.
@@ -132,7 +153,7 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
   for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
     if (!p.surface[j]) continue;
     double sum = 0.0, weights = 0.0;
-    for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
+    for (const Neighbour* nb = nl.begin(j); nb != nl.end(j, re); ++nb) {
       const int row = unknown_of_[nb->j];
       if (nb->r >= re || row < 0) continue;
       const double c = coefficient(nb->j, static_cast<int>(j), nb->r);

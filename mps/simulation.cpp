@@ -68,7 +68,7 @@ Simulation::Simulation(const Scene& scene)
         e->stage() == Stage::Correction || e->stage() == Stage::Surface || e->stage() == Stage::Projection;
   }
   times_.effects.assign(pipeline_.size(), 0.0);
-  skin_ = 0.25 * scene_.mps.l0;
+  skin_ = kSkin * scene_.mps.l0;
   // Free fall over the whole domain height is the fastest the scene's energy allows (walls and pressure only
   // redirect it); without gravity there is no such bound.
   const double g = std::hypot(scene_.gravity.x, scene_.gravity.y);
@@ -96,7 +96,8 @@ void Simulation::ensureNeighbours() {
     refreshGeometry(p, neighbours_);
     return;
   }
-  buildNeighbours(p, std::max(kernel_.re_n, kernel_.re_lap) + skin_, neighbours_);
+  buildNeighbours(p, std::max(kernel_.re_n, kernel_.re_lap) + skin_, neighbours_,
+                  std::min(kernel_.re_n, kernel_.re_lap), skin_);
   x_built_ = p.x;
   y_built_ = p.y;
   ++neighbour_builds_;
@@ -119,9 +120,16 @@ void Simulation::restoreState(SimulationState state) {
   // The list belongs to the particles of its build (x_built); after a removal it is stale and the next step
   // rebuilds it, as in the uninterrupted run.
   const std::size_t built = state.x_built.size();
-  for (std::size_t i = 0; i + 1 < state.neighbours.start.size(); ++i)
-    if (state.neighbours.start[i] > state.neighbours.start[i + 1])
-      throw std::invalid_argument("the saved neighbour list is not ordered");
+  const NeighbourList& list = state.neighbours;
+  for (std::size_t i = 0; i + 1 < list.start.size(); ++i)
+    if (list.start[i] > list.start[i + 1]) throw std::invalid_argument("the saved neighbour list is not ordered");
+  if (list.near_radius > 0.0) {
+    if (list.near_end.size() + 1 != list.start.size())
+      throw std::invalid_argument("the saved neighbour list has no near part for every row");
+    for (std::size_t i = 0; i < list.near_end.size(); ++i)
+      if (list.near_end[i] < list.start[i] || list.near_end[i] > list.start[i + 1])
+        throw std::invalid_argument("the saved neighbour list has a near part outside its row");
+  }
   if (!state.neighbours.start.empty() &&
       static_cast<std::size_t>(state.neighbours.start.back()) != state.neighbours.pairs.size())
     throw std::invalid_argument("the saved neighbour list has the wrong number of pairs");
@@ -194,7 +202,7 @@ double Simulation::pairApproachDt() const {
   // A minimum: the same whatever the thread count.
 #pragma omp parallel for schedule(static) reduction(min : dt)
   for (long i = first; i < n; ++i)
-    for (const Neighbour* nb = neighbours_.begin(i); nb != neighbours_.end(i); ++nb) {
+    for (const Neighbour* nb = neighbours_.begin(i); nb != neighbours_.end(i, re); ++nb) {
       if (nb->r >= re || nb->r <= 0.0) continue;
       const int j = nb->j;
       const double approach = ((p.vx[i] - p.vx[j]) * nb->dx + (p.vy[i] - p.vy[j]) * nb->dy) / nb->r;
@@ -321,8 +329,7 @@ std::string Simulation::explain() const {
   out += fmt::format("particles: {} fluid, {} fixed (wall + dummy), l0 = {} m\n", particles_.fluidCount(),
                      particles_.firstFluid(), scene_.mps.l0);
   std::size_t sand = 0;
-  for (std::size_t i = particles_.firstFluid(); i < particles_.size(); ++i)
-    sand += particles_.material[i] == kSand;
+  for (std::size_t i = particles_.firstFluid(); i < particles_.size(); ++i) sand += particles_.material[i] == kSand;
   if (scene_.column && scene_.column->sand_as_fraction && scene_.column->sand_fraction > 0.0)
     out += fmt::format(
         "materials: water (rho = {} kg/m3); the column's particles carry sand (rho = {} kg/m3) as a grain "

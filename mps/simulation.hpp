@@ -56,6 +56,10 @@ double stepTowards(double remaining, double allowed);
 
 class Simulation {
  public:
+  // The neighbour list's skin in l0: built that far beyond the largest radius, it serves until some particle has
+  // moved half of it.
+  static constexpr double kSkin = 0.25;
+
   explicit Simulation(const Scene& scene);
 
   // Advances one step towards dt_limit ahead (an output time): of dt_limit / ceil(dt_limit / allowedDt()), so

@@ -81,7 +81,7 @@ class Collision final : public Effect {
     int collisions = 0;
 #pragma omp parallel for schedule(static) reduction(+ : collisions)
     for (long i = first; i < n; ++i) {
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
+      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, distance_); ++nb) {
         if (nb->r >= distance_ || nb->r <= 0.0) continue;
         const int j = nb->j;
         const double ex = nb->dx / nb->r, ey = nb->dy / nb->r;

@@ -53,7 +53,7 @@ class SandDrag final : public Effect {
     for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
       if (p.material[i] != kSand) continue;
       double wsum = 0.0, w2sum = 0.0, ux = 0.0, uy = 0.0;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
+      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
         if (!isWater(p, nb->j) || nb->r >= re) continue;
         const double w = weight(nb->r, re);
         wsum += w;
@@ -76,7 +76,7 @@ class SandDrag final : public Effect {
       p.vy[i] += dvy;
       p.x[i] += dt * dvx;
       p.y[i] += dt * dvy;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
+      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
         if (!isWater(p, nb->j) || nb->r >= re) continue;
         const double share = -(p.rho[i] / p.rho[nb->j]) * weight(nb->r, re) / wsum;
         p.vx[nb->j] += share * dvx;

@@ -22,8 +22,9 @@ class Viscosity final : public Effect {
     const auto n = static_cast<long>(p.size());
 #pragma omp parallel for schedule(static)
     for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
-      ctx.ax[i] += nu_ * laplacianAt(i, p, ctx.neighbours, p.vx, k.re_lap, k.n0_lap, k.lambda, Partners::All);
-      ctx.ay[i] += nu_ * laplacianAt(i, p, ctx.neighbours, p.vy, k.re_lap, k.n0_lap, k.lambda, Partners::All);
+      const Grad lap = vectorLaplacianAt(i, ctx.neighbours, p.vx, p.vy, k.re_lap, k.n0_lap, k.lambda);
+      ctx.ax[i] += nu_ * lap.x;
+      ctx.ay[i] += nu_ * lap.y;
     }
   }
   std::string describe() const override {

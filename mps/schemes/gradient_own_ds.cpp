@@ -62,7 +62,7 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
 #pragma omp parallel for schedule(static)
     for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
       double sx = 0.0, sy = 0.0, tx = 0.0, ty = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
-      for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
+      for (const Neighbour* nb = nl.begin(i); nb != nl.end(i, re); ++nb) {
         const double r = nb->r;
         if (r >= re || r <= 0.0) continue;
         const int j = nb->j;

@@ -12,11 +12,11 @@
 namespace mpsv::mps {
 namespace {
 
-class HigherOrderLaplacian final : public LaplacianModel {
+class HigherOrderLaplacian final : public LaplacianModelOf<HigherOrderLaplacian> {
  public:
   explicit HigherOrderLaplacian(const Scene& s)
       : re_(s.mps.re_laplacian * s.mps.l0), factor_(2.0 * kDim / latticeConstants(s.mps.l0, re_).sum_re_over_r) {}
-  double coefficient(double r) const override { return (r > 0.0 && r < re_) ? factor_ * re_ / (r * r * r) : 0.0; }
+  double coefficientAt(double r) const { return (r > 0.0 && r < re_) ? factor_ * re_ / (r * r * r) : 0.0; }
   double radius() const override { return re_; }
   std::string describe() const override {
     return fmt::format("higher-order Laplacian (Khayyer & Gotoh 2010) ~ re/r^3, lattice-normalised, re = {:.4g} m",

@@ -9,13 +9,13 @@
 namespace mpsv::mps {
 namespace {
 
-class StandardLaplacian final : public LaplacianModel {
+class StandardLaplacian final : public LaplacianModelOf<StandardLaplacian> {
  public:
   explicit StandardLaplacian(const Scene& s) : re_(s.mps.re_laplacian * s.mps.l0) {
     const LatticeConstants c = latticeConstants(s.mps.l0, re_);
     factor_ = 2.0 * kDim / (c.lambda * c.n0);
   }
-  double coefficient(double r) const override { return factor_ * weight(r, re_); }
+  double coefficientAt(double r) const { return factor_ * weight(r, re_); }
   double radius() const override { return re_; }
   std::string describe() const override {
     return fmt::format("standard Laplacian (2d/(lambda n0)) w, re = {:.4g} m", re_);

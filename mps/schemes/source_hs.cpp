@@ -42,7 +42,7 @@ class HigherOrderSource : public PressureSource {
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       double dndt = 0.0;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i); ++nb) {
+      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
         const double r = nb->r;
         if (r >= re || r <= 0.0) continue;
         const double ru = (p.vx[nb->j] - p.vx[i]) * nb->dx + (p.vy[nb->j] - p.vy[i]) * nb->dy;

@@ -38,7 +38,7 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
     for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
       if (!p.surface[j]) continue;
       double sx = 0.0, sy = 0.0;
-      for (const Neighbour* nb = nl.begin(j); nb != nl.end(j); ++nb) {
+      for (const Neighbour* nb = nl.begin(j); nb != nl.end(j, k.re_n); ++nb) {
         if (nb->r >= k.re_n || nb->r <= 0.0) continue;
         const double w = weight(nb->r, k.re_n) / nb->r;
         sx -= w * nb->dx;  // away from the neighbours

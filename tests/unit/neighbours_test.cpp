@@ -80,3 +80,47 @@ TEST(Neighbours, RefreshOfTheMovedParticlesGivesTheFullRefreshBitForBit) {
     EXPECT_EQ(full.pairs[k].r, partial.pairs[k].r) << k;
   }
 }
+
+TEST(Neighbours, EachRowStartsWithThePairsWithinTheNearCutoff) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 0.2);
+  Particles p;
+  for (int k = 0; k < 500; ++k) p.add(k < 60 ? Kind::Dummy : Kind::Fluid, u(rng), u(rng), 1000.0, 0);
+  const double cutoff = 0.031, near_radius = 0.019, skin = 0.002, near_cutoff = near_radius + skin;
+  NeighbourList split, plain;
+  buildNeighbours(p, cutoff, split, near_radius, skin);
+  buildNeighbours(p, cutoff, plain);
+  EXPECT_EQ(pairs(split, p.size()), pairs(plain, p.size()));
+  EXPECT_EQ(split.near_radius, near_radius);
+  std::size_t near_pairs = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Neighbour* near_end = split.end(i, split.near_radius);
+    near_pairs += static_cast<std::size_t>(near_end - split.begin(i));
+    for (const Neighbour* nb = split.begin(i); nb != split.end(i); ++nb) {
+      EXPECT_EQ(nb < near_end, nb->r < near_cutoff) << i;
+      EXPECT_NEAR(nb->r, std::hypot(p.x[nb->j] - p.x[i], p.y[nb->j] - p.y[i]), 1e-15);
+    }
+    // Beyond the near radius a row is read whole.
+    EXPECT_EQ(split.end(i, split.near_radius + 1e-9), split.end(i));
+  }
+  EXPECT_GT(near_pairs, split.pairs.size() / 4);
+  EXPECT_LT(near_pairs, split.pairs.size());
+}
+
+TEST(Neighbours, OrderWithinEachPartIsTheSearchOrder) {
+  // The near part lists its pairs in the order of the plain search, and so does the far part.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 0.1);
+  Particles p;
+  for (int k = 0; k < 200; ++k) p.add(Kind::Fluid, u(rng), u(rng), 1000.0, 0);
+  NeighbourList split, plain;
+  buildNeighbours(p, 0.03, split, 0.02, 0.0);
+  buildNeighbours(p, 0.03, plain);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::vector<int> near, far, split_order;
+    for (const Neighbour* nb = plain.begin(i); nb != plain.end(i); ++nb) (nb->r < 0.02 ? near : far).push_back(nb->j);
+    near.insert(near.end(), far.begin(), far.end());
+    for (const Neighbour* nb = split.begin(i); nb != split.end(i); ++nb) split_order.push_back(nb->j);
+    EXPECT_EQ(split_order, near) << i;
+  }
+}
