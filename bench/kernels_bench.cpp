@@ -123,10 +123,10 @@ void BM_NeighbourSearch(benchmark::State& state) {
   mps::NeighbourList nl;
   for (auto _ : state) {
     buildAsTheSolver(sim.particles(), sim.kernel(), nl);
-    benchmark::DoNotOptimize(nl.pairs.data());
+    benchmark::DoNotOptimize(nl.near.data());
   }
   countParticles(state, sim);
-  state.counters["pairs"] = static_cast<double>(nl.pairs.size());
+  state.counters["pairs"] = static_cast<double>(nl.pairCount());
 }
 
 void BM_NumberDensity(benchmark::State& state) {

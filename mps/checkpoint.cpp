@@ -146,11 +146,14 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.put(s.x_built), w.put(s.y_built);
   w.put(s.neighbours.cutoff);
   w.put(s.neighbours.near_radius);
-  w.put(s.neighbours.start);
-  w.put(s.neighbours.near_end);
-  std::vector<int> partners(s.neighbours.pairs.size());  // the geometry is recomputed before every use
-  for (std::size_t k = 0; k < partners.size(); ++k) partners[k] = s.neighbours.pairs[k].j;
-  w.put(partners);
+  // The partners of both parts; the geometry is recomputed before every use.
+  for (const auto* part : {&s.neighbours.near, &s.neighbours.far}) {
+    std::vector<int> partners(part->size());
+    for (std::size_t k = 0; k < partners.size(); ++k) partners[k] = (*part)[k].j;
+    w.put(partners);
+  }
+  w.put(s.neighbours.near_start);
+  w.put(s.neighbours.far_start);
 
   const RunProgress& r = c.progress;
   w.put(r.next_row);
@@ -201,12 +204,14 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
   r.get(s.x_built), r.get(s.y_built);
   s.neighbours.cutoff = r.get<double>();
   s.neighbours.near_radius = r.get<double>();
-  r.get(s.neighbours.start);
-  r.get(s.neighbours.near_end);
-  std::vector<int> partners;
-  r.get(partners);
-  s.neighbours.pairs.resize(partners.size());
-  for (std::size_t k = 0; k < partners.size(); ++k) s.neighbours.pairs[k] = {partners[k], 0.0, 0.0, 0.0};
+  for (auto* part : {&s.neighbours.near, &s.neighbours.far}) {
+    std::vector<int> partners;
+    r.get(partners);
+    part->resize(partners.size());
+    for (std::size_t k = 0; k < partners.size(); ++k) (*part)[k] = {partners[k], 0.0, 0.0, 0.0};
+  }
+  r.get(s.neighbours.near_start);
+  r.get(s.neighbours.far_start);
 
   RunProgress& p = c.progress;
   p.next_row = r.get<long>();

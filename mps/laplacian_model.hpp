@@ -17,8 +17,8 @@ class LaplacianModel {
   virtual ~LaplacianModel() = default;
   // c(r) in 1/m^2 per unit of (phi_j - phi_i); 0 at and beyond the model's radius.
   virtual double coefficient(double r) const = 0;
-  // c(r) of every pair in [begin, end) into c[0 ..]: one call per row of the PPE instead of one per pair.
-  virtual void rowCoefficients(const Neighbour* begin, const Neighbour* end, double* c) const = 0;
+  // c(r) of every pair of `pairs` into c[0 ..]: one call per row of the PPE instead of one per pair.
+  virtual void rowCoefficients(const PairSpan& pairs, double* c) const = 0;
   virtual double radius() const = 0;
   virtual std::string describe() const = 0;
 };
@@ -28,8 +28,8 @@ template <class Model>
 class LaplacianModelOf : public LaplacianModel {
  public:
   double coefficient(double r) const final { return self().coefficientAt(r); }
-  void rowCoefficients(const Neighbour* begin, const Neighbour* end, double* c) const final {
-    for (const Neighbour* nb = begin; nb != end; ++nb) *c++ = self().coefficientAt(nb->r);
+  void rowCoefficients(const PairSpan& pairs, double* c) const final {
+    for (const Neighbour& nb : pairs) *c++ = self().coefficientAt(nb.r);
   }
 
  private:

@@ -85,6 +85,23 @@ void setGeometry(Neighbour& nb, const Particles& p, long i) {
   nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
 }
 
+// Every pair of one part (near or far) of every row, from the current positions.
+void refreshPart(const Particles& p, const std::vector<int>& start, std::vector<Neighbour>& pairs) {
+  const auto n = static_cast<long>(start.size()) - 1;
+#pragma omp parallel for schedule(dynamic, kParticleChunk)
+  for (long i = 0; i < n; ++i)
+    for (int k = start[i]; k < start[i + 1]; ++k) setGeometry(pairs[k], p, i);
+}
+
+// The pair (i, m) in row i, in either part; null if absent (a dummy i has no row).
+Neighbour* findPair(NeighbourList& list, int i, int m) {
+  for (int q = list.near_start[i]; q < list.near_start[i + 1]; ++q)
+    if (list.near[q].j == m) return &list.near[q];
+  for (int q = list.far_start[i]; q < list.far_start[i + 1]; ++q)
+    if (list.far[q].j == m) return &list.far[q];
+  return nullptr;
+}
+
 }  // namespace
 
 void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, double near_radius, double skin) {
@@ -92,10 +109,11 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   out.cutoff = cutoff;
   out.near_radius = std::max(near_radius, 0.0);
   const double near_cutoff = out.near_radius > 0.0 ? std::min(out.near_radius + skin, cutoff) : 0.0;
-  out.start.assign(n + 1, 0);
-  out.near_end.assign(n, 0);
+  out.near_start.assign(n + 1, 0);
+  out.far_start.assign(n + 1, 0);
   if (n == 0) {
-    out.pairs.clear();
+    out.near.clear();
+    out.far.clear();
     return;
   }
   CellGrid grid;
@@ -104,7 +122,7 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   const int self_near = near_cutoff > 0.0 ? 1 : 0;  // the particle itself, at distance 0
   const auto ni = static_cast<long>(n);
 
-  // Pass 1: count (the near part in near_end, for now a count); pass 2: fill. Both parallel, no atomics.
+  // Pass 1: count; pass 2: fill. Both parallel, no atomics.
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
@@ -114,19 +132,23 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
     grid.forEachRun(xi, yi, [&](int begin, int end) {
       countWithin(grid.x.data(), grid.y.data(), begin, end, xi, yi, c2, near2, count, near);
     });
-    out.start[i + 1] = std::max(0, count - 1);
-    out.near_end[i] = std::max(0, near - self_near);
+    const int near_pairs = std::max(0, near - self_near);
+    out.near_start[i + 1] = near_pairs;
+    out.far_start[i + 1] = std::max(0, count - 1) - near_pairs;
   }
-  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
-  out.pairs.resize(static_cast<std::size_t>(out.start[n]));
+  for (std::size_t i = 0; i < n; ++i) {
+    out.near_start[i + 1] += out.near_start[i];
+    out.far_start[i + 1] += out.far_start[i];
+  }
+  out.near.resize(static_cast<std::size_t>(out.near_start[n]));
+  out.far.resize(static_cast<std::size_t>(out.far_start[n]));
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
   for (long il = 0; il < ni; ++il) {
     const auto i = static_cast<std::size_t>(il);
-    out.near_end[i] += out.start[i];
     if (p.kind[i] == Kind::Dummy) continue;
     const double xi = p.x[i], yi = p.y[i];
-    Neighbour* near_next = out.pairs.data() + out.start[i];
-    Neighbour* far_next = out.pairs.data() + out.near_end[i];
+    Neighbour* near_next = out.near.data() + out.near_start[i];
+    Neighbour* far_next = out.far.data() + out.far_start[i];
     grid.forEachRun(xi, yi, [&](int begin, int end) {
       for (int k = begin; k < end; ++k) {
         const double dx = grid.x[k] - xi, dy = grid.y[k] - yi;
@@ -142,11 +164,8 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
 }
 
 void refreshGeometry(const Particles& p, NeighbourList& list) {
-  const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long il = 0; il < n; ++il) {
-    for (int k = list.start[il]; k < list.start[il + 1]; ++k) setGeometry(list.pairs[k], p, il);
-  }
+  refreshPart(p, list.near_start, list.near);
+  refreshPart(p, list.far_start, list.far);
 }
 
 void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vector<int>& moved) {
@@ -157,16 +176,15 @@ void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vecto
     return;
   }
   for (const int m : moved) {
-    if (static_cast<std::size_t>(m) + 1 >= list.start.size()) continue;
-    for (int k = list.start[m]; k < list.start[m + 1]; ++k) {
-      Neighbour& nb = list.pairs[k];
-      setGeometry(nb, p, m);
-      const int i = nb.j;  // the same pair in i's row (none when i is a dummy, which has no row)
-      for (int q = list.start[i]; q < list.start[i + 1]; ++q)
-        if (list.pairs[q].j == m) {
-          setGeometry(list.pairs[q], p, i);
-          break;
-        }
+    if (static_cast<std::size_t>(m) >= list.rows()) continue;
+    for (auto* part : {&list.near, &list.far}) {
+      const std::vector<int>& start = part == &list.near ? list.near_start : list.far_start;
+      for (int k = start[m]; k < start[m + 1]; ++k) {
+        Neighbour& nb = (*part)[k];
+        setGeometry(nb, p, m);
+        // The same pair in the row of nb.j (none when it is a dummy, which has no row).
+        if (Neighbour* back = findPair(list, nb.j, m)) setGeometry(*back, p, nb.j);
+      }
     }
   }
 }
@@ -175,18 +193,19 @@ void buildNeighboursBruteForce(const Particles& p, double cutoff, NeighbourList&
   const std::size_t n = p.size();
   out.cutoff = cutoff;
   out.near_radius = 0.0;
-  out.near_end.clear();
-  out.start.assign(n + 1, 0);
-  out.pairs.clear();
+  out.near_start.assign(n + 1, 0);
+  out.far_start.assign(n + 1, 0);
+  out.near.clear();
+  out.far.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::Dummy)
       for (std::size_t j = 0; j < n; ++j) {
         if (j == i) continue;
         const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
         if (dx * dx + dy * dy < cutoff * cutoff)
-          out.pairs.push_back({static_cast<int>(j), dx, dy, std::sqrt(dx * dx + dy * dy)});
+          out.far.push_back({static_cast<int>(j), dx, dy, std::sqrt(dx * dx + dy * dy)});
       }
-    out.start[i + 1] = static_cast<int>(out.pairs.size());
+    out.far_start[i + 1] = static_cast<int>(out.far.size());
   }
 }
 

@@ -1,4 +1,4 @@
-// O(N) neighbour search on a uniform cell grid (cell size = cutoff), parallel with OpenMP.
+// O(N) neighbour search on a uniform cell grid (cells of half the cutoff), parallel with OpenMP.
 // The list is full (every pair appears from both sides) and stores the pair geometry, so that the operators
 // never recompute distances.
 #pragma once
@@ -21,30 +21,74 @@ struct Neighbour {
   double r;
 };
 
-// Each row starts with its near part, the pairs that were closer than the build's near cutoff: the operators of the
-// shorter radius (number density, gradient, source, collision; about half the pairs at re = 2.1 and 3.1 l0) read
-// only that part. Within each part the pairs keep the search's order.
-struct NeighbourList {
-  std::vector<int> start;     // neighbours of i: [start[i], start[i+1])
-  std::vector<int> near_end;  // its near part: [start[i], near_end[i])
-  std::vector<Neighbour> pairs;
-  double cutoff = 0.0;
-  // Every pair now closer than this lies in the near part of its row, which holds the pairs closer than
-  // near_radius + skin at the build (a list is used until some particle has moved half its skin, so no pair has
-  // closed by more than the skin since).
-  double near_radius = 0.0;
+// The pairs of a row in a radius: its near part, then, for a radius beyond the near one, its far part; a range
+// over two contiguous runs.
+class PairSpan {
+ public:
+  class iterator {
+   public:
+    iterator(const Neighbour* at, const Neighbour* near_last, const Neighbour* far_first)
+        : at_(at), near_last_(near_last), far_first_(far_first) {}
+    const Neighbour& operator*() const { return *at_; }
+    const Neighbour* operator->() const { return at_; }
+    iterator& operator++() {
+      if (++at_ == near_last_) at_ = far_first_;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return at_ != o.at_; }
+    bool operator==(const iterator& o) const { return at_ == o.at_; }
 
-  const Neighbour* begin(std::size_t i) const { return pairs.data() + start[i]; }
-  const Neighbour* end(std::size_t i) const { return pairs.data() + start[i + 1]; }
-  // The end of the part of row i that holds every pair closer than `radius`.
-  const Neighbour* end(std::size_t i, double radius) const {
-    return radius <= near_radius ? pairs.data() + near_end[i] : end(i);
-  }
-  std::size_t count(std::size_t i) const { return static_cast<std::size_t>(start[i + 1] - start[i]); }
+   private:
+    const Neighbour* at_;
+    const Neighbour* near_last_;
+    const Neighbour* far_first_;
+  };
+  // [near_first, near_last) then [far_first, far_last); a near-only span has far_first = far_last = near_last.
+  PairSpan(const Neighbour* near_first, const Neighbour* near_last, const Neighbour* far_first,
+           const Neighbour* far_last)
+      : near_first_(near_first), near_last_(near_last), far_first_(far_first), far_last_(far_last) {}
+  iterator begin() const { return {near_first_ != near_last_ ? near_first_ : far_first_, near_last_, far_first_}; }
+  iterator end() const { return {far_last_, near_last_, far_first_}; }
+  std::size_t size() const { return static_cast<std::size_t>((near_last_ - near_first_) + (far_last_ - far_first_)); }
+
+ private:
+  const Neighbour *near_first_, *near_last_, *far_first_, *far_last_;
 };
 
-// Neighbours within `cutoff` of every particle, those within near_radius + skin first in each row (none when
-// near_radius is 0); `skin` is what the caller's rebuild rule allows the pairs to close by. Dummy particles get no
+// Each row is held in two parts, each part of all rows in one array: the near part, the pairs that were closer than
+// near_radius + skin at the build, and the far part, the rest. The operators of the shorter radius (number density,
+// gradient, source, collision) stream through the near array alone, which holds about half the pairs at re = 2.1
+// and 3.1 l0; a near part interleaved with the far one in a single array halves what is read but defeats the
+// memory prefetch once the list outgrows the cache (docs/results.md). Within each part the pairs keep the search's
+// order.
+struct NeighbourList {
+  std::vector<int> near_start, far_start;  // row i: near[near_start[i] ..), far[far_start[i] ..), n + 1 offsets each
+  std::vector<Neighbour> near, far;
+  double cutoff = 0.0;
+  // Every pair now closer than this lies in the near part of its row (a list is used until some particle has moved
+  // half its skin, so no pair has closed by more than the skin since the build).
+  double near_radius = 0.0;
+
+  std::size_t rows() const { return near_start.empty() ? 0 : near_start.size() - 1; }
+  // The part of row i that holds every pair closer than `radius`.
+  PairSpan within(std::size_t i, double radius) const {
+    const Neighbour* near_first = near.data() + near_start[i];
+    const Neighbour* near_last = near.data() + near_start[i + 1];
+    if (radius <= near_radius) return {near_first, near_last, near_last, near_last};
+    return {near_first, near_last, far.data() + far_start[i], far.data() + far_start[i + 1]};
+  }
+  PairSpan row(std::size_t i) const {  // every pair of row i
+    return {near.data() + near_start[i], near.data() + near_start[i + 1], far.data() + far_start[i],
+            far.data() + far_start[i + 1]};
+  }
+  std::size_t count(std::size_t i) const {
+    return static_cast<std::size_t>(near_start[i + 1] - near_start[i] + far_start[i + 1] - far_start[i]);
+  }
+  std::size_t pairCount() const { return near.size() + far.size(); }
+};
+
+// Neighbours within `cutoff` of every particle, those within near_radius + skin in the near part of each row (none
+// when near_radius is 0); `skin` is what the caller's rebuild rule allows the pairs to close by. Dummy particles get no
 // list of their own (they appear only as neighbours of others): nothing is computed at a dummy particle.
 void buildNeighbours(const Particles& particles, double cutoff, NeighbourList& out, double near_radius = 0.0,
                      double skin = 0.0);

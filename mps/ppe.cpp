@@ -27,14 +27,16 @@ class PairCoefficient {
     if (density_) c *= densityFactor(i, j);
     return c;
   }
-  // operator()(i, nb->j, nb->r) of every pair in [begin, end) of row i into c[0 ..].
-  void row(int i, const Neighbour* begin, const Neighbour* end, double* c) const {
-    if (model_)
-      model_->rowCoefficients(begin, end, c);
-    else
-      for (const Neighbour* nb = begin; nb != end; ++nb) c[nb - begin] = a_ * weight(nb->r, re_);
+  // operator()(i, nb.j, nb.r) of every pair of `pairs` (of row i) into c[0 ..].
+  void row(int i, const PairSpan& pairs, double* c) const {
+    if (model_) {
+      model_->rowCoefficients(pairs, c);
+    } else {
+      double* next = c;
+      for (const Neighbour& nb : pairs) *next++ = a_ * weight(nb.r, re_);
+    }
     if (density_)
-      for (const Neighbour* nb = begin; nb != end; ++nb) c[nb - begin] *= densityFactor(i, nb->j);
+      for (const Neighbour& nb : pairs) *c++ *= densityFactor(i, nb.j);
   }
 
  private:
@@ -84,10 +86,9 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
 #pragma omp for schedule(dynamic, kParticleChunk)
     for (long r = 0; r < m; ++r) {
       const int i = particle_of_[r];
-      const Neighbour* const row_first = nl.begin(i);
-      const Neighbour* const row_last = nl.end(i, re);
-      row_coefficients.resize(static_cast<std::size_t>(row_last - row_first));
-      coefficient.row(i, row_first, row_last, row_coefficients.data());
+      const PairSpan pairs = nl.within(i, re);
+      row_coefficients.resize(pairs.size());
+      coefficient.row(i, pairs, row_coefficients.data());
       int* inner = bounded_inner_.data();
       double* values = bounded_values_.data();
       const int row_begin = bound[r];
@@ -98,15 +99,16 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
       // p = 0 at the surface centres takes the sum of all its couplings in list order, the standard row's diagonal
       // bit for bit.
       double dirichlet = 0.0, dirichlet_shared = 0.0, coupling = 0.0;
-      for (const Neighbour* nb = row_first; nb != row_last; ++nb) {
-        if (nb->r >= re || p.kind[nb->j] == Kind::Dummy) continue;
-        const double c = row_coefficients[nb - row_first];
-        const int col = unknown_of_[nb->j];
+      const double* next_coefficient = row_coefficients.data();
+      for (const Neighbour& nb : pairs) {
+        const double c = *next_coefficient++;
+        if (nb.r >= re || p.kind[nb.j] == Kind::Dummy) continue;
+        const int col = unknown_of_[nb.j];
         if (extrapolating) {
           coupling += c;
           if (col < 0) {
             dirichlet += c;
-            dirichlet_shared += c * surface->share(p, nb->j, nb->dx / nb->r, nb->dy / nb->r, nb->r);
+            dirichlet_shared += c * surface->share(p, nb.j, nb.dx / nb.r, nb.dy / nb.r, nb.r);
             continue;
           }
         }
@@ -153,14 +155,14 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
   for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
     if (!p.surface[j]) continue;
     double sum = 0.0, weights = 0.0;
-    for (const Neighbour* nb = nl.begin(j); nb != nl.end(j, re); ++nb) {
-      const int row = unknown_of_[nb->j];
-      if (nb->r >= re || row < 0) continue;
-      const double c = coefficient(nb->j, static_cast<int>(j), nb->r);
-      // The pair seen from the unknown nb->j towards j.
+    for (const Neighbour& nb : nl.within(j, re)) {
+      const int row = unknown_of_[nb.j];
+      if (nb.r >= re || row < 0) continue;
+      const double c = coefficient(nb.j, static_cast<int>(j), nb.r);
+      // The pair seen from the unknown nb.j towards j.
       const double share =
-          shared_row_[row] ? surface.share(p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r) : 1.0;
-      sum += c * (1.0 - share) * p.p[nb->j];
+          shared_row_[row] ? surface.share(p, static_cast<int>(j), -nb.dx / nb.r, -nb.dy / nb.r, nb.r) : 1.0;
+      sum += c * (1.0 - share) * p.p[nb.j];
       weights += c;
     }
     p.p[j] = weights > 0.0 ? sum / weights : 0.0;

@@ -115,27 +115,23 @@ void Simulation::restoreState(SimulationState state) {
   const Particles& p = state.particles;
   if (p.firstFluid() != particles_.firstFluid() || p.kind.size() != p.size() || p.id.size() != p.size() ||
       state.times.effects.size() != pipeline_.size() || state.x_built.size() != state.y_built.size() ||
-      (!state.x_built.empty() && state.neighbours.start.size() != state.x_built.size() + 1))
+      (!state.x_built.empty() && state.neighbours.near_start.size() != state.x_built.size() + 1))
     throw std::invalid_argument("the saved state does not fit this scene (wall particles, pipeline or lists differ)");
   // The list belongs to the particles of its build (x_built); after a removal it is stale and the next step
   // rebuilds it, as in the uninterrupted run.
   const std::size_t built = state.x_built.size();
   const NeighbourList& list = state.neighbours;
-  for (std::size_t i = 0; i + 1 < list.start.size(); ++i)
-    if (list.start[i] > list.start[i + 1]) throw std::invalid_argument("the saved neighbour list is not ordered");
-  if (list.near_radius > 0.0) {
-    if (list.near_end.size() + 1 != list.start.size())
-      throw std::invalid_argument("the saved neighbour list has no near part for every row");
-    for (std::size_t i = 0; i < list.near_end.size(); ++i)
-      if (list.near_end[i] < list.start[i] || list.near_end[i] > list.start[i + 1])
-        throw std::invalid_argument("the saved neighbour list has a near part outside its row");
+  for (const auto& [start, part] : {std::pair{&list.near_start, &list.near}, std::pair{&list.far_start, &list.far}}) {
+    if (start->size() != list.near_start.size())
+      throw std::invalid_argument("the saved neighbour list's two parts have different numbers of rows");
+    for (std::size_t i = 0; i + 1 < start->size(); ++i)
+      if ((*start)[i] > (*start)[i + 1]) throw std::invalid_argument("the saved neighbour list is not ordered");
+    if (!start->empty() && static_cast<std::size_t>(start->back()) != part->size())
+      throw std::invalid_argument("the saved neighbour list has the wrong number of pairs");
+    for (const Neighbour& nb : *part)
+      if (nb.j < 0 || static_cast<std::size_t>(nb.j) >= built)
+        throw std::invalid_argument("the saved neighbour list names a particle that does not exist");
   }
-  if (!state.neighbours.start.empty() &&
-      static_cast<std::size_t>(state.neighbours.start.back()) != state.neighbours.pairs.size())
-    throw std::invalid_argument("the saved neighbour list has the wrong number of pairs");
-  for (const Neighbour& nb : state.neighbours.pairs)
-    if (nb.j < 0 || static_cast<std::size_t>(nb.j) >= built)
-      throw std::invalid_argument("the saved neighbour list names a particle that does not exist");
   particles_ = std::move(state.particles);
   time_ = state.time;
   totals_ = state.totals;
@@ -202,11 +198,11 @@ double Simulation::pairApproachDt() const {
   // A minimum: the same whatever the thread count.
 #pragma omp parallel for schedule(static) reduction(min : dt)
   for (long i = first; i < n; ++i)
-    for (const Neighbour* nb = neighbours_.begin(i); nb != neighbours_.end(i, re); ++nb) {
-      if (nb->r >= re || nb->r <= 0.0) continue;
-      const int j = nb->j;
-      const double approach = ((p.vx[i] - p.vx[j]) * nb->dx + (p.vy[i] - p.vy[j]) * nb->dy) / nb->r;
-      if (approach > 0.0) dt = std::min(dt, c * nb->r / approach);
+    for (const Neighbour& nb : neighbours_.within(i, re)) {
+      if (nb.r >= re || nb.r <= 0.0) continue;
+      const int j = nb.j;
+      const double approach = ((p.vx[i] - p.vx[j]) * nb.dx + (p.vy[i] - p.vy[j]) * nb.dy) / nb.r;
+      if (approach > 0.0) dt = std::min(dt, c * nb.r / approach);
     }
   return dt;
 }

@@ -81,10 +81,10 @@ class Collision final : public Effect {
     int collisions = 0;
 #pragma omp parallel for schedule(static) reduction(+ : collisions)
     for (long i = first; i < n; ++i) {
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, distance_); ++nb) {
-        if (nb->r >= distance_ || nb->r <= 0.0) continue;
-        const int j = nb->j;
-        const double ex = nb->dx / nb->r, ey = nb->dy / nb->r;
+      for (const Neighbour& nb : ctx.neighbours.within(i, distance_)) {
+        if (nb.r >= distance_ || nb.r <= 0.0) continue;
+        const int j = nb.j;
+        const double ex = nb.dx / nb.r, ey = nb.dy / nb.r;
         const double approach = (p.vx[i] - p.vx[j]) * ex + (p.vy[i] - p.vy[j]) * ey;
         if (approach <= 0.0) continue;
         // Mass share of the impulse: equal masses in a single-density scene, the densities with multi_density.

@@ -53,13 +53,13 @@ class SandDrag final : public Effect {
     for (std::size_t i = p.firstFluid(); i < p.size(); ++i) {
       if (p.material[i] != kSand) continue;
       double wsum = 0.0, w2sum = 0.0, ux = 0.0, uy = 0.0;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
-        if (!isWater(p, nb->j) || nb->r >= re) continue;
-        const double w = weight(nb->r, re);
+      for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
+        if (!isWater(p, nb.j) || nb.r >= re) continue;
+        const double w = weight(nb.r, re);
         wsum += w;
         w2sum += w * w;
-        ux += w * p.vx[nb->j];
-        uy += w * p.vy[nb->j];
+        ux += w * p.vx[nb.j];
+        uy += w * p.vy[nb.j];
       }
       if (wsum <= 0.0) continue;  // no water around: nothing to drag against
       ux /= wsum;
@@ -76,13 +76,13 @@ class SandDrag final : public Effect {
       p.vy[i] += dvy;
       p.x[i] += dt * dvx;
       p.y[i] += dt * dvy;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
-        if (!isWater(p, nb->j) || nb->r >= re) continue;
-        const double share = -(p.rho[i] / p.rho[nb->j]) * weight(nb->r, re) / wsum;
-        p.vx[nb->j] += share * dvx;
-        p.vy[nb->j] += share * dvy;
-        p.x[nb->j] += dt * share * dvx;
-        p.y[nb->j] += dt * share * dvy;
+      for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
+        if (!isWater(p, nb.j) || nb.r >= re) continue;
+        const double share = -(p.rho[i] / p.rho[nb.j]) * weight(nb.r, re) / wsum;
+        p.vx[nb.j] += share * dvx;
+        p.vy[nb.j] += share * dvy;
+        p.x[nb.j] += dt * share * dvx;
+        p.y[nb.j] += dt * share * dvy;
       }
     }
   }
@@ -98,9 +98,7 @@ class SandDrag final : public Effect {
   }
 
  private:
-  static bool isWater(const Particles& p, int j) {
-    return p.kind[j] == Kind::Fluid && p.material[j] == kWater;
-  }
+  static bool isWater(const Particles& p, int j) { return p.kind[j] == Kind::Fluid && p.material[j] == kWater; }
 
   // Backward Euler on the relative velocity: s (1 + beta(s) (1 + mass_ratio) dt) = s0. The left side grows
   // with s (s beta(s) does), so the root in (0, s0] is unique; bisection to a relative 1e-9.

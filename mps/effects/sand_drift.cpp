@@ -68,12 +68,12 @@ class SandDrift final : public Effect {
         if (c_[i] <= 0.0) continue;
         const double donor = w_ * std::pow(1.0 - c_[i], n_ - 1.0) * c_[i];
         const double scale = pass == 0 ? 1.0 : (out_[i] > c_[i] ? c_[i] / out_[i] : 1.0);
-        for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
-          const std::size_t j = static_cast<std::size_t>(nb->j);
-          if (nb->r >= re || nb->r <= 0.0 || j < first) continue;
-          const double along = (gx_ * nb->dx + gy_ * nb->dy) / nb->r;  // g^.e_ij > 0: j lies downstream of i
+        for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
+          const std::size_t j = static_cast<std::size_t>(nb.j);
+          if (nb.r >= re || nb.r <= 0.0 || j < first) continue;
+          const double along = (gx_ * nb.dx + gy_ * nb.dy) / nb.r;  // g^.e_ij > 0: j lies downstream of i
           if (along <= 0.0) continue;
-          const double dv = factor * donor * (1.0 - c_[j]) * along * weight(nb->r, re) / nb->r;
+          const double dv = factor * donor * (1.0 - c_[j]) * along * weight(nb.r, re) / nb.r;
           if (pass == 0) {
             out_[i] += dv;
           } else {

@@ -25,8 +25,8 @@ class CorrectedMpsGradient final : public PressureGradient {
     for (long i = 0; i < n; ++i) {
       if (!p.carriesPressure(i)) continue;
       double m = p.p[i];
-      for (const Neighbour* nb = nl.begin(i); nb != nl.end(i, re); ++nb)
-        if (nb->r < re && p.carriesPressure(nb->j)) m = std::min(m, p.p[nb->j]);
+      for (const Neighbour& nb : nl.within(i, re))
+        if (nb.r < re && p.carriesPressure(nb.j)) m = std::min(m, p.p[nb.j]);
       minimum_[i] = m;
     }
     gx.assign(p.size(), 0.0);
@@ -34,12 +34,12 @@ class CorrectedMpsGradient final : public PressureGradient {
 #pragma omp parallel for schedule(static)
     for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
       double sx = 0.0, sy = 0.0;
-      for (const Neighbour* nb = nl.begin(i); nb != nl.end(i, re); ++nb) {
-        const int j = nb->j;
-        if (nb->r >= re || nb->r <= 0.0 || !p.carriesPressure(j)) continue;
-        const double f = (p.p[i] + p.p[j] - minimum_[i] - minimum_[j]) * weight(nb->r, re) / (nb->r * nb->r);
-        sx += f * nb->dx;
-        sy += f * nb->dy;
+      for (const Neighbour& nb : nl.within(i, re)) {
+        const int j = nb.j;
+        if (nb.r >= re || nb.r <= 0.0 || !p.carriesPressure(j)) continue;
+        const double f = (p.p[i] + p.p[j] - minimum_[i] - minimum_[j]) * weight(nb.r, re) / (nb.r * nb.r);
+        sx += f * nb.dx;
+        sy += f * nb.dy;
       }
       gx[i] = c * sx;
       gy[i] = c * sy;

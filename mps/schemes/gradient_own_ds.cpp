@@ -62,18 +62,18 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
 #pragma omp parallel for schedule(static)
     for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
       double sx = 0.0, sy = 0.0, tx = 0.0, ty = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
-      for (const Neighbour* nb = nl.begin(i); nb != nl.end(i, re); ++nb) {
-        const double r = nb->r;
+      for (const Neighbour& nb : nl.within(i, re)) {
+        const double r = nb.r;
         if (r >= re || r <= 0.0) continue;
-        const int j = nb->j;
+        const int j = nb.j;
         const double wr2 = weight(r, re) / (r * r);
         if (isPartner(p, j)) {
           const double f = (p.p[j] - p.p[i]) * wr2;
-          sx += f * nb->dx;
-          sy += f * nb->dy;
-          mxx += wr2 * nb->dx * nb->dx;
-          mxy += wr2 * nb->dx * nb->dy;
-          myy += wr2 * nb->dy * nb->dy;
+          sx += f * nb.dx;
+          sy += f * nb.dy;
+          mxx += wr2 * nb.dx * nb.dx;
+          mxy += wr2 * nb.dx * nb.dy;
+          myy += wr2 * nb.dy * nb.dy;
         }
         if (r < d_a_) {
           double rho = rho0_;
@@ -82,8 +82,8 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
             rho = p.kind[j] == Kind::Fluid ? 2.0 * ri * rj / (ri + rj) : ri;
           }
           const double f = rho * (d_a_ - r) * (d_a_ - r) * inv_dt2 * wr2;
-          tx += f * nb->dx;
-          ty += f * nb->dy;
+          tx += f * nb.dx;
+          ty += f * nb.dy;
         }
       }
       double ox = c * sx, oy = c * sy;
@@ -157,7 +157,8 @@ class CorrectedDsFluid final : public OwnReferenceStabilisedGradient {
 }  // namespace
 MPSV_REGISTER_PRESSURE_GRADIENT(OwnDs, "own_ds",
                                 "own-pressure gradient with dynamic stabilisation (Tsuruta, Khayyer & Gotoh 2013)");
-MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDs, "corrected_ds", "the own_ds gradient with the first-order correction matrix");
+MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDs, "corrected_ds",
+                                "the own_ds gradient with the first-order correction matrix");
 MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDsWet, "corrected_ds_wet",
                                 "the corrected_ds gradient with wet walls only as pressure partners");
 MPSV_REGISTER_PRESSURE_GRADIENT(CorrectedDsFluid, "corrected_ds_fluid",

@@ -42,10 +42,10 @@ class HigherOrderSource : public PressureSource {
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       double dndt = 0.0;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, re); ++nb) {
-        const double r = nb->r;
+      for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
+        const double r = nb.r;
         if (r >= re || r <= 0.0) continue;
-        const double ru = (p.vx[nb->j] - p.vx[i]) * nb->dx + (p.vy[nb->j] - p.vy[i]) * nb->dy;
+        const double ru = (p.vx[nb.j] - p.vx[i]) * nb.dx + (p.vy[nb.j] - p.vy[i]) * nb.dy;
         dndt -= re * ru / (r * r * r);
       }
       const double rate = lattice_normalised_ ? dndt * lattice_scale_ : dndt / n0;  // (1/n0) Dn/Dt or -div u

@@ -31,10 +31,10 @@ class MixedSource final : public PressureSource {
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = 0; i < n; ++i) {
       double div = 0.0;
-      for (const Neighbour* nb = ctx.neighbours.begin(i); nb != ctx.neighbours.end(i, k.re_n); ++nb) {
-        if (nb->r >= k.re_n) continue;
-        const double du = (p.vx[nb->j] - p.vx[i]) * nb->dx + (p.vy[nb->j] - p.vy[i]) * nb->dy;
-        div += du * weight(nb->r, k.re_n) / (nb->r * nb->r);
+      for (const Neighbour& nb : ctx.neighbours.within(i, k.re_n)) {
+        if (nb.r >= k.re_n) continue;
+        const double du = (p.vx[nb.j] - p.vx[i]) * nb.dx + (p.vy[nb.j] - p.vy[i]) * nb.dy;
+        div += du * weight(nb.r, k.re_n) / (nb.r * nb.r);
       }
       div *= kDim / k.n0;
       b[i] = -rho0_ * div / dt + f * (p.n[i] - k.n0);

@@ -38,11 +38,11 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
     for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
       if (!p.surface[j]) continue;
       double sx = 0.0, sy = 0.0;
-      for (const Neighbour* nb = nl.begin(j); nb != nl.end(j, k.re_n); ++nb) {
-        if (nb->r >= k.re_n || nb->r <= 0.0) continue;
-        const double w = weight(nb->r, k.re_n) / nb->r;
-        sx -= w * nb->dx;  // away from the neighbours
-        sy -= w * nb->dy;
+      for (const Neighbour& nb : nl.within(j, k.re_n)) {
+        if (nb.r >= k.re_n || nb.r <= 0.0) continue;
+        const double w = weight(nb.r, k.re_n) / nb.r;
+        sx -= w * nb.dx;  // away from the neighbours
+        sy -= w * nb.dy;
       }
       const double norm = std::hypot(sx, sy);
       if (norm < clear) continue;  // no clear normal: the standard condition at j

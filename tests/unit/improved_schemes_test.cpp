@@ -49,8 +49,8 @@ TEST(LaplacianModels, QuadraticFieldIsExactOnTheLatticeForEveryModel) {
     const auto model = LaplacianModelRegistry::instance().create(name, s.scene);
     double lap = 0.0;
     auto phi = [](double x, double y) { return 2.0 * x * x + 0.5 * y * y + x * y + x; };  // lap = 5
-    for (const Neighbour* nb = s.nl.begin(s.c); nb != s.nl.end(s.c); ++nb)
-      lap += model->coefficient(nb->r) * (phi(s.p.x[nb->j], s.p.y[nb->j]) - phi(s.p.x[s.c], s.p.y[s.c]));
+    for (const Neighbour& nb : s.nl.row(s.c))
+      lap += model->coefficient(nb.r) * (phi(s.p.x[nb.j], s.p.y[nb.j]) - phi(s.p.x[s.c], s.p.y[s.c]));
     EXPECT_NEAR(lap, 5.0, 1e-9) << name;
     EXPECT_EQ(model->coefficient(model->radius()), 0.0) << name;
   }
@@ -82,8 +82,8 @@ TEST(HigherOrderSource, ZeroForATranslationPositiveForACompression) {
       // With Khayyer & Gotoh's 1/n0 the rate is (sum_j re/r_j / n0) / d times -div u on the lattice: 1.42 at
       // re = 2.1 l0 (a property of the published scheme, kept).
       double sum = 0.0;
-      for (const Neighbour* nb = s.nl.begin(s.c); nb != s.nl.end(s.c); ++nb)
-        if (nb->r < s.k.re_n) sum += s.k.re_n / nb->r;
+      for (const Neighbour& nb : s.nl.row(s.c))
+        if (nb.r < s.k.re_n) sum += s.k.re_n / nb.r;
       const double expected = 1000.0 * 2.0 * a / 1e-3 * (sum / s.k.n0) / kDim;
       EXPECT_NEAR(b[s.c] / expected, 1.0, 1e-9);
       EXPECT_NEAR((sum / s.k.n0) / kDim, 1.42, 0.01);

@@ -14,7 +14,7 @@ namespace {
 std::set<std::pair<int, int>> pairs(const NeighbourList& nl, std::size_t n) {
   std::set<std::pair<int, int>> out;
   for (std::size_t i = 0; i < n; ++i)
-    for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) out.insert({static_cast<int>(i), nb->j});
+    for (const Neighbour& nb : nl.row(i)) out.insert({static_cast<int>(i), nb.j});
   return out;
 }
 }  // namespace
@@ -34,12 +34,12 @@ TEST(Neighbours, CellListEqualsBruteForceOnRandomPoints) {
     buildNeighbours(p, cutoff, fast);
     buildNeighboursBruteForce(p, cutoff, slow);
     EXPECT_EQ(pairs(fast, p.size()), pairs(slow, p.size()));
-    EXPECT_EQ(fast.pairs.size(), slow.pairs.size());
+    EXPECT_EQ(fast.pairCount(), slow.pairCount());
     for (std::size_t i = 0; i < p.size(); ++i)
-      for (const Neighbour* nb = fast.begin(i); nb != fast.end(i); ++nb) {
-        EXPECT_NEAR(nb->dx, p.x[nb->j] - p.x[i], 1e-15);
-        EXPECT_NEAR(nb->r, std::hypot(nb->dx, nb->dy), 1e-15);
-        EXPECT_LT(nb->r, cutoff);
+      for (const Neighbour& nb : fast.row(i)) {
+        EXPECT_NEAR(nb.dx, p.x[nb.j] - p.x[i], 1e-15);
+        EXPECT_NEAR(nb.r, std::hypot(nb.dx, nb.dy), 1e-15);
+        EXPECT_LT(nb.r, cutoff);
       }
   }
 }
@@ -52,8 +52,8 @@ TEST(Neighbours, RefreshFollowsTheParticles) {
   buildNeighbours(p, 0.05, nl);
   p.x[1] = 0.02;
   refreshGeometry(p, nl);
-  EXPECT_DOUBLE_EQ(nl.begin(0)->r, 0.02);
-  EXPECT_DOUBLE_EQ(nl.begin(1)->dx, -0.02);
+  EXPECT_DOUBLE_EQ(nl.row(0).begin()->r, 0.02);
+  EXPECT_DOUBLE_EQ(nl.row(1).begin()->dx, -0.02);
 }
 
 TEST(Neighbours, RefreshOfTheMovedParticlesGivesTheFullRefreshBitForBit) {
@@ -64,7 +64,7 @@ TEST(Neighbours, RefreshOfTheMovedParticlesGivesTheFullRefreshBitForBit) {
   Particles p;
   for (int k = 0; k < 400; ++k) p.add(k < 80 ? Kind::Dummy : Kind::Fluid, u(rng), u(rng), 1000.0, 0);
   NeighbourList partial;
-  buildNeighbours(p, 0.03, partial);
+  buildNeighbours(p, 0.03, partial, 0.02, 0.0);  // pairs in both parts
   const std::vector<int> moved = {100, 101, 150, 222, 300, 301, 399};
   for (const int m : moved) {
     p.x[m] += kick(rng);
@@ -73,15 +73,17 @@ TEST(Neighbours, RefreshOfTheMovedParticlesGivesTheFullRefreshBitForBit) {
   NeighbourList full = partial;
   refreshGeometry(p, full);
   refreshGeometryOf(p, partial, moved);
-  ASSERT_EQ(full.pairs.size(), partial.pairs.size());
-  for (std::size_t k = 0; k < full.pairs.size(); ++k) {
-    EXPECT_EQ(full.pairs[k].dx, partial.pairs[k].dx) << k;
-    EXPECT_EQ(full.pairs[k].dy, partial.pairs[k].dy) << k;
-    EXPECT_EQ(full.pairs[k].r, partial.pairs[k].r) << k;
+  for (const auto& [all, some] : {std::pair{&full.near, &partial.near}, std::pair{&full.far, &partial.far}}) {
+    ASSERT_EQ(all->size(), some->size());
+    for (std::size_t k = 0; k < all->size(); ++k) {
+      EXPECT_EQ((*all)[k].dx, (*some)[k].dx) << k;
+      EXPECT_EQ((*all)[k].dy, (*some)[k].dy) << k;
+      EXPECT_EQ((*all)[k].r, (*some)[k].r) << k;
+    }
   }
 }
 
-TEST(Neighbours, EachRowStartsWithThePairsWithinTheNearCutoff) {
+TEST(Neighbours, TheNearPartHoldsThePairsWithinTheNearCutoff) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 0.2);
   Particles p;
@@ -92,19 +94,25 @@ TEST(Neighbours, EachRowStartsWithThePairsWithinTheNearCutoff) {
   buildNeighbours(p, cutoff, plain);
   EXPECT_EQ(pairs(split, p.size()), pairs(plain, p.size()));
   EXPECT_EQ(split.near_radius, near_radius);
-  std::size_t near_pairs = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Neighbour* near_end = split.end(i, split.near_radius);
-    near_pairs += static_cast<std::size_t>(near_end - split.begin(i));
-    for (const Neighbour* nb = split.begin(i); nb != split.end(i); ++nb) {
-      EXPECT_EQ(nb < near_end, nb->r < near_cutoff) << i;
-      EXPECT_NEAR(nb->r, std::hypot(p.x[nb->j] - p.x[i], p.y[nb->j] - p.y[i]), 1e-15);
+    std::size_t near_count = 0;
+    for (const Neighbour& nb : split.within(i, near_radius)) {
+      EXPECT_LT(nb.r, near_cutoff) << i;
+      ++near_count;
     }
+    EXPECT_EQ(near_count, split.within(i, near_radius).size());
+    std::size_t close = 0;
+    for (const Neighbour& nb : split.row(i)) {
+      close += nb.r < near_cutoff;
+      EXPECT_NEAR(nb.r, std::hypot(p.x[nb.j] - p.x[i], p.y[nb.j] - p.y[i]), 1e-15);
+    }
+    EXPECT_EQ(close, near_count) << i;
     // Beyond the near radius a row is read whole.
-    EXPECT_EQ(split.end(i, split.near_radius + 1e-9), split.end(i));
+    EXPECT_EQ(split.within(i, near_radius + 1e-9).size(), split.count(i));
+    EXPECT_EQ(split.row(i).size(), plain.count(i));
   }
-  EXPECT_GT(near_pairs, split.pairs.size() / 4);
-  EXPECT_LT(near_pairs, split.pairs.size());
+  EXPECT_GT(split.near.size(), split.pairCount() / 4);
+  EXPECT_GT(split.far.size(), split.pairCount() / 4);
 }
 
 TEST(Neighbours, OrderWithinEachPartIsTheSearchOrder) {
@@ -118,9 +126,9 @@ TEST(Neighbours, OrderWithinEachPartIsTheSearchOrder) {
   buildNeighbours(p, 0.03, plain);
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::vector<int> near, far, split_order;
-    for (const Neighbour* nb = plain.begin(i); nb != plain.end(i); ++nb) (nb->r < 0.02 ? near : far).push_back(nb->j);
+    for (const Neighbour& nb : plain.row(i)) (nb.r < 0.02 ? near : far).push_back(nb.j);
     near.insert(near.end(), far.begin(), far.end());
-    for (const Neighbour* nb = split.begin(i); nb != split.end(i); ++nb) split_order.push_back(nb->j);
+    for (const Neighbour& nb : split.row(i)) split_order.push_back(nb.j);
     EXPECT_EQ(split_order, near) << i;
   }
 }

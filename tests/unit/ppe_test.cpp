@@ -70,7 +70,7 @@ TEST(PressurePoisson, UniformDensityGivesTheStandardMatrix) {
   const int row = ppe.unknownOf()[c];
   const double a = 2.0 * kDim / (b.k.lambda * b.k.n0_lap);
   double diag = 0.45e-9 * 1000.0 / 1e-8;
-  for (const Neighbour* nb = b.nl.begin(c); nb != b.nl.end(c); ++nb) diag += a * weight(nb->r, b.k.re_lap);
+  for (const Neighbour& nb : b.nl.row(c)) diag += a * weight(nb.r, b.k.re_lap);
   EXPECT_NEAR(ppe.matrix().coeff(row, row), diag, 1e-9 * diag);
   EXPECT_NEAR(ppe.rhs()[row], 0.2 * 1000.0 * (b.p.n[c] - b.k.n0) / (b.k.n0 * 1e-8), 1e-6);
 }

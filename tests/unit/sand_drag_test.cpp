@@ -70,10 +70,10 @@ Settled settle(double d, double dt, int steps) {
     }
   }
   double wsum = 0.0, uw = 0.0;
-  for (const Neighbour* nb = nl.begin(grain); nb != nl.end(grain); ++nb)
-    if (nb->r < kernel.re_n) {
-      wsum += weight(nb->r, kernel.re_n);
-      uw += weight(nb->r, kernel.re_n) * p.vy[nb->j];
+  for (const Neighbour& nb : nl.row(grain))
+    if (nb.r < kernel.re_n) {
+      wsum += weight(nb.r, kernel.re_n);
+      uw += weight(nb.r, kernel.re_n) * p.vy[nb.j];
     }
   out.relative_vy = p.vy[grain] - uw / wsum;
   return out;

@@ -65,10 +65,10 @@ TEST(Collision, ResolvesTheContactItsOwnDisplacementCreates) {
   refreshGeometry(p, nl);
   const double distance = scene.parts.at("mps.collision").number("distance") * l0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (const Neighbour* nb = nl.begin(i); nb != nl.end(i); ++nb) {
-      if (nb->r >= distance) continue;
-      const double approach = ((p.vx[i] - p.vx[nb->j]) * nb->dx + (p.vy[i] - p.vy[nb->j]) * nb->dy) / nb->r;
-      EXPECT_LE(approach, 1e-12) << "pair " << i << "-" << nb->j << " " << nb->r / l0 << " l0 apart still closes";
+    for (const Neighbour& nb : nl.row(i)) {
+      if (nb.r >= distance) continue;
+      const double approach = ((p.vx[i] - p.vx[nb.j]) * nb.dx + (p.vy[i] - p.vy[nb.j]) * nb.dy) / nb.r;
+      EXPECT_LE(approach, 1e-12) << "pair " << i << "-" << nb.j << " " << nb.r / l0 << " l0 apart still closes";
     }
   EXPECT_GT(p.vx[2], 0.0);  // C was hit in the same step
   EXPECT_NEAR(p.vx[0] + p.vx[1] + p.vx[2], u, 1e-12);

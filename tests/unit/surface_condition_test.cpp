@@ -66,14 +66,14 @@ TEST(SurfaceCondition, HalfSpacingOutExtrapolatesALinearFieldToZeroHalfASpacingA
   int pairs = 0;
   for (std::size_t i = 0; i < f.p.size(); ++i) {
     if (f.p.surface[i]) continue;
-    for (const Neighbour* nb = f.nl.begin(i); nb != f.nl.end(i); ++nb) {
-      const int j = nb->j;
+    for (const Neighbour& nb : f.nl.row(i)) {
+      const int j = nb.j;
       // Surface particles away from the block's sides (their normal is straight up), pairs steeper than 60 deg
       // from the surface (below that the distance to the surface is capped at l0).
-      if (!f.p.surface[j] || nb->r >= f.k.re_lap || std::abs(f.p.x[j]) > (kHalf - 3) * kL0) continue;
-      const double ex = nb->dx / nb->r, ey = nb->dy / nb->r;
+      if (!f.p.surface[j] || nb.r >= f.k.re_lap || std::abs(f.p.x[j]) > (kHalf - 3) * kL0) continue;
+      const double ex = nb.dx / nb.r, ey = nb.dy / nb.r;
       if (ey < 0.5) continue;
-      const double share = c->share(f.p, j, ex, ey, nb->r);
+      const double share = c->share(f.p, j, ex, ey, nb.r);
       // p_j as the row of i assumes it: exactly the linear field's value at j.
       EXPECT_NEAR((1.0 - share) * FlatSurface::linear(f.p.y[i]), FlatSurface::linear(f.p.y[j]), 1e-12)
           << "pair " << i << " -> " << j;
@@ -118,10 +118,10 @@ TEST(SurfaceCondition, HalfSpacingOutKeepsThePpeSymmetricAndFillsTheSurfaceFromI
   for (std::size_t j = 0; j < f.p.size(); ++j) {
     if (!f.p.surface[j]) continue;
     double sum = 0.0, weights = 0.0;
-    for (const Neighbour* nb = f.nl.begin(j); nb != f.nl.end(j); ++nb) {
-      if (nb->r >= f.k.re_lap || f.p.surface[nb->j]) continue;
-      const double w = weight(nb->r, f.k.re_lap);
-      sum += w * (1.0 - c->share(f.p, static_cast<int>(j), -nb->dx / nb->r, -nb->dy / nb->r, nb->r)) * f.p.p[nb->j];
+    for (const Neighbour& nb : f.nl.row(j)) {
+      if (nb.r >= f.k.re_lap || f.p.surface[nb.j]) continue;
+      const double w = weight(nb.r, f.k.re_lap);
+      sum += w * (1.0 - c->share(f.p, static_cast<int>(j), -nb.dx / nb.r, -nb.dy / nb.r, nb.r)) * f.p.p[nb.j];
       weights += w;
     }
     EXPECT_NEAR(f.p.p[j], sum / weights, 1e-9 * std::abs(sum / weights));
