@@ -13,7 +13,7 @@ namespace {
 // a checkpoint resumes on the machine (and build) that wrote it, which is what an interrupted run needs.
 constexpr char kMagic[8] = {'M', 'P', 'S', 'V', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrderProbe = 0x01020304;
-constexpr std::uint32_t kVersion = 4;
+constexpr std::uint32_t kVersion = 5;
 
 class Writer {
  public:

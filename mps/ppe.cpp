@@ -40,9 +40,10 @@ class PairCoefficient {
   }
 
  private:
-  double a_;
-  double densityFactor(int i, int j) const { return 2.0 * rho0_ / ((*density_)[i] + (*density_)[j]); }  // multi_density
+  // The pair's harmonic density factor (multi_density only).
+  double densityFactor(int i, int j) const { return 2.0 * rho0_ / ((*density_)[i] + (*density_)[j]); }
 
+  double a_;
   const LaplacianModel* model_;
   double re_, rho0_;
   const std::vector<double>* density_;
