@@ -55,7 +55,8 @@ struct Run {
   std::string name;
   fs::path dir;
   std::string command;
-  std::string scene_hash;  // of the scene file's text: an edited scene is not the scene the run was made from
+  std::string scene_hash;    // of the scene file's text: an edited scene is not the scene the run was made from
+  std::string program_hash;  // of the mpsverify binary: a rebuilt solver is not the solver the run was made with
 };
 
 double parseLevel(const std::string& level, const Scene& scene) {
@@ -109,16 +110,18 @@ bool runCompleted(const fs::path& dir) {
 
 fs::path recordOf(const fs::path& out, const Run& r) { return out / "logs" / (r.name + ".json"); }
 
-// Done when it completed and was made by this very command line from this very scene text (a changed --set or an
-// edited scene file must not be reused).
+// Done when it completed and was made by this very command line from this very scene text by this very binary (a
+// changed --set, an edited scene file or a rebuilt solver must not be reused: a ladder of runs from two builds
+// mixes their round-off, which moves a splashing run's overflow by percents).
 bool alreadyDone(const fs::path& out, const Run& r) {
   const json record = readJsonFile(recordOf(out, r));
   return runCompleted(r.dir) && record.is_object() && record.value("command", "") == r.command &&
-         record.value("scene_hash", "") == r.scene_hash;
+         record.value("scene_hash", "") == r.scene_hash && record.value("program_hash", "") == r.program_hash;
 }
 
-std::string sceneHash(const std::string& file) {
-  std::ifstream in(file);
+// A hash of a file's bytes.
+std::string fileHash(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   return fmt::format("{:016x}", std::hash<std::string>{}(text.str()));
@@ -129,11 +132,11 @@ std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::pa
   std::string sets;
   for (const auto& s : o.scene.sets) sets += " --set " + shellQuote(s);
   const std::string scene_file = shellQuote(fs::absolute(o.scene.scene).string());
-  const std::string scene_hash = sceneHash(o.scene.scene);
+  const std::string scene_hash = fileHash(o.scene.scene), program_hash = fileHash(self);
   std::vector<Run> runs;
   auto add = [&](const std::string& code, const std::vector<std::string>& levels) {
     for (const auto& level : levels) {
-      Run r{code, level, parseLevel(level, scene), "", {}, "", scene_hash};
+      Run r{code, level, parseLevel(level, scene), "", {}, "", scene_hash, program_hash};
       r.name = fmt::format("{}_{:.4g}mm", code == "mps" ? "mps" : "foam", r.size * 1e3);
       r.dir = out / "runs" / r.name;
       const std::string dir = shellQuote(fs::absolute(r.dir).string());
@@ -169,6 +172,7 @@ void execute(const fs::path& out, const Run& r, std::size_t k, std::size_t total
   std::fflush(stdout);
   json record = {{"command", r.command},
                  {"scene_hash", r.scene_hash},
+                 {"program_hash", r.program_hash},
                  {"started", utcNow()},
                  {"load_average_before", loadAverage()}};
   const int status = runShell(r.command + " > " + shellQuote((out / "logs" / (r.name + ".log")).string()) + " 2>&1");

@@ -184,9 +184,9 @@ TEST(StudyCost, BadLevelStopsBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(dir / "runs"));
 }
 
-// A finished run is reused only for the scene text it was made from: the same command line on an edited scene file
-// runs again.
-TEST(StudyCost, EditedSceneFileRunsAgain) {
+// A finished run is reused only for the scene text and the binary it was made with: the same command line on an
+// edited scene file, or with another build, runs again.
+TEST(StudyCost, EditedSceneOrRebuiltBinaryRunsAgain) {
   MPSV_REQUIRE_OPENFOAM();
   const auto dir = outputDir("study_cost_edited_scene");
   fs::remove_all(dir);
@@ -224,4 +224,15 @@ TEST(StudyCost, EditedSceneFileRunsAgain) {
   ASSERT_EQ(after_edit.status, 0) << after_edit.output;
   for (const char* name : {"mps_14.6mm", "foam_14.6mm"})
     EXPECT_NE(after_edit.output.find(fmt::format("running {}", name)), std::string::npos) << after_edit.output;
+
+  // A run recorded as made by another binary (a rebuilt solver) runs again; the other is reused.
+  const fs::path record = dir / "study" / "logs" / "mps_14.6mm.json";
+  nlohmann::json r = nlohmann::json::parse(std::ifstream(record));
+  ASSERT_TRUE(r.contains("program_hash"));
+  r["program_hash"] = "another build";
+  std::ofstream(record) << r.dump(2);
+  const auto rebuilt = study(".rebuilt.out");
+  ASSERT_EQ(rebuilt.status, 0) << rebuilt.output;
+  EXPECT_NE(rebuilt.output.find("running mps_14.6mm"), std::string::npos) << rebuilt.output;
+  EXPECT_NE(rebuilt.output.find("foam_14.6mm already completed"), std::string::npos) << rebuilt.output;
 }
