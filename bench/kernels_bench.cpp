@@ -112,17 +112,11 @@ void countParticles(benchmark::State& state, const mps::Simulation& sim) {
   state.counters["fluid"] = static_cast<double>(sim.particles().fluidCount());
 }
 
-// The list as the solver builds it: both radii widened by the skin, the near part at the number-density radius.
-void buildAsTheSolver(const mps::Particles& p, const mps::KernelSet& k, mps::NeighbourList& nl) {
-  const double skin = mps::Simulation::kSkin * k.l0;
-  mps::buildNeighbours(p, k.re_lap + skin, nl, k.re_n, skin);
-}
-
 void BM_NeighbourSearch(benchmark::State& state) {
   auto& sim = damBreak(static_cast<int>(state.range(0)));
   mps::NeighbourList nl;
   for (auto _ : state) {
-    buildAsTheSolver(sim.particles(), sim.kernel(), nl);
+    mps::Simulation::buildNeighbourList(sim.particles(), sim.kernel(), nl);
     benchmark::DoNotOptimize(nl.near.data());
   }
   countParticles(state, sim);
@@ -132,7 +126,7 @@ void BM_NeighbourSearch(benchmark::State& state) {
 void BM_NumberDensity(benchmark::State& state) {
   auto& sim = damBreak(static_cast<int>(state.range(0)));
   mps::NeighbourList nl;
-  buildAsTheSolver(sim.particles(), sim.kernel(), nl);
+  mps::Simulation::buildNeighbourList(sim.particles(), sim.kernel(), nl);
   std::vector<double> n;
   for (auto _ : state) {
     mps::numberDensity(sim.particles(), nl, sim.kernel().re_n, n);
@@ -153,7 +147,7 @@ void BM_Gradient(benchmark::State& state) {
   const auto& p = sim.particles();
   const auto& k = sim.kernel();
   mps::NeighbourList nl;
-  buildAsTheSolver(p, k, nl);
+  mps::Simulation::buildNeighbourList(p, k, nl);
   const auto phi = smoothField(p);
   std::vector<mps::Grad> g(p.size());
   for (auto _ : state) {
@@ -170,7 +164,7 @@ void BM_Laplacian(benchmark::State& state) {
   const auto& p = sim.particles();
   const auto& k = sim.kernel();
   mps::NeighbourList nl;
-  buildAsTheSolver(p, k, nl);
+  mps::Simulation::buildNeighbourList(p, k, nl);
   const auto phi = smoothField(p);
   std::vector<double> lap(p.size());
   for (auto _ : state) {
@@ -191,7 +185,7 @@ struct PpeFixture {
   double dt = 1e-4;
   explicit PpeFixture(const mps::Simulation& sim) : p(sim.particles()) {
     const auto& k = sim.kernel();
-    buildAsTheSolver(p, k, nl);
+    mps::Simulation::buildNeighbourList(p, k, nl);
     mps::numberDensity(p, nl, k.re_n, p.n);
     for (std::size_t i = 0; i < p.size(); ++i) p.surface[i] = p.kind[i] != mps::Kind::Dummy && p.n[i] < 0.97 * k.n0;
     b.resize(p.size());

@@ -68,7 +68,7 @@ Simulation::Simulation(const Scene& scene)
         e->stage() == Stage::Correction || e->stage() == Stage::Surface || e->stage() == Stage::Projection;
   }
   times_.effects.assign(pipeline_.size(), 0.0);
-  skin_ = kSkin * scene_.mps.l0;
+  skin_ = kSkin * kernel_.l0;
   // Free fall over the whole domain height is the fastest the scene's energy allows (walls and pressure only
   // redirect it); without gravity there is no such bound.
   const double g = std::hypot(scene_.gravity.x, scene_.gravity.y);
@@ -78,6 +78,11 @@ Simulation::Simulation(const Scene& scene)
   // On a loaded machine a thread that is descheduled stalls every barrier of the step, so let the runtime size
   // the teams from the load unless the user fixed it (OMP_DYNAMIC=false; docs/results.md).
   if (std::getenv("OMP_DYNAMIC") == nullptr) omp_set_dynamic(1);
+}
+
+void Simulation::buildNeighbourList(const Particles& p, const KernelSet& k, NeighbourList& out) {
+  const double skin = kSkin * k.l0;
+  buildNeighbours(p, std::max(k.re_n, k.re_lap) + skin, out, std::min(k.re_n, k.re_lap), skin);
 }
 
 void Simulation::ensureNeighbours() {
@@ -96,8 +101,7 @@ void Simulation::ensureNeighbours() {
     refreshGeometry(p, neighbours_);
     return;
   }
-  buildNeighbours(p, std::max(kernel_.re_n, kernel_.re_lap) + skin_, neighbours_,
-                  std::min(kernel_.re_n, kernel_.re_lap), skin_);
+  buildNeighbourList(p, kernel_, neighbours_);
   x_built_ = p.x;
   y_built_ = p.y;
   ++neighbour_builds_;
@@ -121,9 +125,9 @@ void Simulation::restoreState(SimulationState state) {
   // rebuilds it, as in the uninterrupted run.
   const std::size_t built = state.x_built.size();
   const NeighbourList& list = state.neighbours;
+  if (list.far_start.size() != list.near_start.size())
+    throw std::invalid_argument("the saved neighbour list's two parts have different numbers of rows");
   for (const auto& [start, part] : {std::pair{&list.near_start, &list.near}, std::pair{&list.far_start, &list.far}}) {
-    if (start->size() != list.near_start.size())
-      throw std::invalid_argument("the saved neighbour list's two parts have different numbers of rows");
     for (std::size_t i = 0; i + 1 < start->size(); ++i)
       if ((*start)[i] > (*start)[i + 1]) throw std::invalid_argument("the saved neighbour list is not ordered");
     if (!start->empty() && static_cast<std::size_t>(start->back()) != part->size())

@@ -59,6 +59,8 @@ class Simulation {
   // The neighbour list's skin in l0: built that far beyond the largest radius, it serves until some particle has
   // moved half of it.
   static constexpr double kSkin = 0.25;
+  // The list as every step builds it: the largest radius plus the skin, the near part at the smaller radius.
+  static void buildNeighbourList(const Particles& p, const KernelSet& k, NeighbourList& out);
 
   explicit Simulation(const Scene& scene);
 

@@ -60,6 +60,20 @@ TEST(Operators, LaplacianOfQuadraticFieldIsExactOnTheLattice) {
   EXPECT_NEAR(laplacianAt(s.c, s.p, s.nl, phi, s.k.re_lap, s.k.n0_lap, s.k.lambda, Partners::All), 5.0, 1e-9);
 }
 
+TEST(Operators, VectorLaplacianIsTheLaplacianOfEachComponentBitForBit) {
+  // On the lattice, with a list that has a near part (the viscosity's case): both quadratic components exact, and
+  // each component the scalar operator's value exactly.
+  auto s = make(0.0);
+  buildNeighbours(s.p, s.k.re_lap + 0.25 * s.k.l0, s.nl, s.k.re_n, 0.25 * s.k.l0);
+  const auto u = field(s.p, [](double x, double y) { return 2.0 * x * x + y; });
+  const auto v = field(s.p, [](double x, double y) { return x * y - 0.5 * y * y; });
+  const Grad lap = vectorLaplacianAt(s.c, s.nl, u, v, s.k.re_lap, s.k.n0_lap, s.k.lambda);
+  EXPECT_EQ(lap.x, laplacianAt(s.c, s.p, s.nl, u, s.k.re_lap, s.k.n0_lap, s.k.lambda, Partners::All));
+  EXPECT_EQ(lap.y, laplacianAt(s.c, s.p, s.nl, v, s.k.re_lap, s.k.n0_lap, s.k.lambda, Partners::All));
+  EXPECT_NEAR(lap.x, 4.0, 1e-9);
+  EXPECT_NEAR(lap.y, -1.0, 1e-9);
+}
+
 TEST(Operators, OnAJitteredLatticeTheErrorsStaySmall) {
   // Jitter of +-5 % of l0 on every neighbour: measured errors are printed and bounded.
   double worst_grad = 0.0, worst_lap = 0.0;
