@@ -12,14 +12,13 @@
 #include <string>
 
 #include "compare/series.hpp"
+#include "tests/fresh_test_dir.hpp"
 #include "scene_test_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace mpsv;
 
 namespace {
-
-const fs::path kOut = fs::path(MPSV_TEST_OUTPUT) / "mps" / "measure";
 
 struct Result {
   int status;
@@ -55,15 +54,14 @@ std::vector<std::pair<double, double>> vtuPoints(const fs::path& file) {
 }  // namespace
 
 TEST(Measure, TheSolversOwnSnapshotsGiveItsOwnSeries) {
-  fs::remove_all(kOut);
-  fs::create_directories(kOut);
+  const fs::path out_dir = mpsv::testing::freshTestDir();
   // One snapshot per series row, so that every row can be measured again from the particles.
-  const fs::path mps = kOut / "mps";
+  const fs::path mps = out_dir / "mps";
   const auto r = run("mps " + test::sceneFile("dam_break.toml").string() + " --out " + mps.string() +
                      " --set mps.l0=0.0146 --set time.end=0.1 --set time.output=0.01 --set time.snapshot=0.01 --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
 
-  const fs::path csv = kOut / "particles.csv";
+  const fs::path csv = out_dir / "particles.csv";
   {
     std::ofstream out(csv);
     out << "t,x,y\n";
@@ -75,7 +73,7 @@ TEST(Measure, TheSolversOwnSnapshotsGiveItsOwnSeries) {
       if (std::regex_search(line, m, entry))
         for (const auto& [x, y] : vtuPoints(mps / m[2].str())) out << m[1].str() << ',' << x << ',' << y << '\n';
   }
-  const fs::path measured = kOut / "measured";
+  const fs::path measured = out_dir / "measured";
   const auto m = run("measure " + test::sceneFile("dam_break.toml").string() + " --particles " + csv.string() +
                      " --l0 0.0146 --code other --wall-seconds 1.5 --out " + measured.string());
   ASSERT_EQ(m.status, 0) << m.output;
@@ -116,26 +114,26 @@ TEST(Measure, TheSolversOwnSnapshotsGiveItsOwnSeries) {
 }
 
 TEST(Measure, BadInputNamesTheFileAndWhatWasExpected) {
-  fs::create_directories(kOut);
-  const fs::path no_y = kOut / "no_y.csv";
+  const fs::path out_dir = mpsv::testing::freshTestDir();
+  const fs::path no_y = out_dir / "no_y.csv";
   std::ofstream(no_y) << "t,x\n0,0.1\n";
   const auto missing = run("measure " + test::sceneFile("dam_break.toml").string() + " --particles " + no_y.string() +
-                           " --l0 0.01 --out " + (kOut / "bad1").string());
+                           " --l0 0.01 --out " + (out_dir / "bad1").string());
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.output.find(no_y.string()), std::string::npos) << missing.output;
   EXPECT_NE(missing.output.find("'y'"), std::string::npos) << missing.output;
-  EXPECT_FALSE(fs::exists(kOut / "bad1"));
+  EXPECT_FALSE(fs::exists(out_dir / "bad1"));
 
-  const fs::path backwards = kOut / "backwards.csv";
+  const fs::path backwards = out_dir / "backwards.csv";
   std::ofstream(backwards) << "t,x,y\n0.1,0.1,0.1\n0.0,0.1,0.1\n";
   const auto order = run("measure " + test::sceneFile("dam_break.toml").string() + " --particles " +
-                         backwards.string() + " --l0 0.01 --out " + (kOut / "bad2").string());
+                         backwards.string() + " --l0 0.01 --out " + (out_dir / "bad2").string());
   EXPECT_NE(order.status, 0);
   EXPECT_NE(order.output.find("non-decreasing"), std::string::npos) << order.output;
-  EXPECT_FALSE(fs::exists(kOut / "bad2"));
+  EXPECT_FALSE(fs::exists(out_dir / "bad2"));
 
   const auto spacing = run("measure " + test::sceneFile("dam_break.toml").string() + " --particles " +
-                           backwards.string() + " --l0 0 --out " + (kOut / "bad3").string());
+                           backwards.string() + " --l0 0 --out " + (out_dir / "bad3").string());
   EXPECT_NE(spacing.status, 0);
   EXPECT_NE(spacing.output.find("--l0"), std::string::npos) << spacing.output;
 }

@@ -8,6 +8,7 @@
 
 #include "compare/foam_reader.hpp"
 #include "compare/pressure_sensors.hpp"
+#include "tests/fresh_test_dir.hpp"
 
 namespace {
 using namespace mpsv;
@@ -75,9 +76,7 @@ TEST(CellSensor, DrySensorReadsZero) {
 }
 
 // A volScalarField p with an internal field, then `boundary` as its boundaryField body.
-fs::path writeField(const std::string& name, const std::string& boundary) {
-  const fs::path f = fs::path(MPSV_TEST_OUTPUT) / "unit" / "patch_field" / name;
-  fs::create_directories(f.parent_path());
+fs::path writeField(const fs::path& f, const std::string& boundary) {
   std::ofstream(f) << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class volScalarField;\n"
                       "    object p;\n}\n// * * * //\ndimensions [1 -1 -2 0 0 0 0];\n\n"
                       "internalField nonuniform List<scalar> 4(1 2 3 4);\n\nboundaryField\n{\n"
@@ -128,7 +127,7 @@ const char* kBoundary = R"(    walls
 )";
 
 TEST(FoamPatchField, ReadsEveryValueForm) {
-  const auto f = writeField("p", kBoundary);
+  const auto f = writeField(mpsv::testing::freshTestDir() / "p", kBoundary);
   namespace rd = compare::foam;
   EXPECT_EQ(rd::readPatchScalarField(f, "walls", 3), (std::vector<double>{100.5, -2e-3, 7}));
   EXPECT_EQ(rd::readPatchScalarField(f, "atmosphere", 2), (std::vector<double>{-1.5, -1.5}));
@@ -150,7 +149,8 @@ std::string errorOf(F read) {
 }
 
 TEST(FoamPatchField, BadInputNamesTheFileAndThePatch) {
-  const auto f = writeField("p", kBoundary);
+  const auto dir = mpsv::testing::freshTestDir();
+  const auto f = writeField(dir / "p", kBoundary);
   namespace rd = compare::foam;
   const std::string missing = errorOf([&] { rd::readPatchScalarField(f, "inlet", 1); });
   EXPECT_NE(missing.find(f.string()), std::string::npos) << missing;
@@ -160,7 +160,7 @@ TEST(FoamPatchField, BadInputNamesTheFileAndThePatch) {
   const std::string no_value = errorOf([&] { rd::readPatchScalarField(f, "slip", 2); });
   EXPECT_NE(no_value.find("patch 'slip' has no value entry"), std::string::npos) << no_value;
   const auto broken =
-      writeField("p.broken", "    walls\n    {\n        value nonuniform List<vector> 1((0 0 0));\n    }\n");
+      writeField(dir / "p.broken", "    walls\n    {\n        value nonuniform List<vector> 1((0 0 0));\n    }\n");
   const std::string type = errorOf([&] { rd::readPatchScalarField(broken, "walls", 1); });
   EXPECT_NE(type.find(broken.string()), std::string::npos) << type;
   EXPECT_NE(type.find("List<scalar> after nonuniform"), std::string::npos) << type;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "foam_cases/balance.hpp"
+#include "tests/fresh_test_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace mpsv;
@@ -22,8 +23,7 @@ void write(const fs::path& file, const std::string& text) {
 // width (1 m3). 0.05 m3/s leaves during the second step (0.01 m3) and the mesh holds 0.99 m3 after it.
 fs::path syntheticCase(const std::string& name, double last_volume,
                        const std::string& outflow_rows = "0.1\t0.0\n0.3\t0.05\n0.4\t0.0\n") {
-  const fs::path dir = fs::path(MPSV_TEST_OUTPUT) / "foam_balance" / name;
-  fs::remove_all(dir);
+  const fs::path dir = mpsv::testing::freshTestDir(name);
   write(dir / "postProcessing/alphaBounds/0/fieldMinMax.dat",
         "# Field minima and maxima\n# Time          \tmin(alpha.water)\tmax(alpha.water)\n"
         "0.1\t0.00000000e+00\t1.00000000e+00\n0.3\t-2.5e-07\t1.00000001e+00\n0.4\t-1e-09\t1.0000004e+00\n");
@@ -77,9 +77,7 @@ TEST(FoamBalance, ALossTheOutflowDoesNotExplainShows) {
 }
 
 TEST(FoamBalance, MissingFunctionObjectsGiveNothing) {
-  const fs::path dir = fs::path(MPSV_TEST_OUTPUT) / "foam_balance" / "empty";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = mpsv::testing::freshTestDir();
   EXPECT_FALSE(foam::readAlphaBounds(dir).has_value());
   EXPECT_FALSE(foam::readWaterBalance(dir, 1.0, 0.1).has_value());
 }

@@ -19,6 +19,7 @@
 #include "compare/metrics.hpp"
 #include "compare/pressure_metrics.hpp"
 #include "scene/scene.hpp"
+#include "tests/fresh_test_dir.hpp"
 
 namespace {
 
@@ -227,12 +228,6 @@ const double kTimeScale = std::sqrt(9.81 / 0.6), kPressureScale = 1000.0 * 9.81 
 // A smooth impact: 0 until T = 2.4, then rising to a plateau of 0.5 (P reaches 0.1 at T = 2.4 + 0.1 ln(5/4)).
 double impact(double T) { return T < 2.4 ? 0.0 : 0.5 * (1.0 - std::exp(-(T - 2.4) / 0.1)); }
 
-fs::path testDir(const std::string& name) {
-  const auto dir = fs::path(MPSV_TEST_OUTPUT) / "pressure_metrics" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // A run directory: series.csv, run.json, and pressure.csv with P1 = impact(T) + offset and P2 = offset + 0.05,
 // written in Pa at the output times dt [s].
@@ -286,7 +281,7 @@ const mpsv::compare::Metric& find(const std::vector<mpsv::compare::Metric>& metr
 }
 
 TEST(PressureMetrics, FromRunDirectoriesAgainstTheExperimentAndBetweenTheCodes) {
-  const Runs r = syntheticRuns(testDir("metrics"));
+  const Runs r = syntheticRuns(mpsv::testing::freshTestDir());
   const auto metrics = mpsv::compare::pressureMetrics(r.scene, r.mps, r.foam);
   // The experiment's metrics only for P1, which has a table; noise and peak per code for both; between per sensor.
   EXPECT_EQ(metrics.size(), 2u * 5u + 1u + 2u * 2u + 1u);
@@ -319,7 +314,7 @@ TEST(PressureMetrics, FromRunDirectoriesAgainstTheExperimentAndBetweenTheCodes) 
 TEST(PressureMetrics, EachSensorsScalarsAreThoseTheMetricsReport) {
   // The scalars a convergence study takes per sensor: interFoam's plateau is MPS's plus its offset, its
   // peak the metric's, its first impact earlier than MPS's; P2 never reaches the impact level.
-  const Runs r = syntheticRuns(testDir("scalars"));
+  const Runs r = syntheticRuns(mpsv::testing::freshTestDir());
   const auto metrics = mpsv::compare::pressureMetrics(r.scene, r.mps, r.foam);
   const auto mps = mpsv::compare::runSensorScalars(r.scene, r.mps);
   const auto foam = mpsv::compare::runSensorScalars(r.scene, r.foam);
@@ -335,7 +330,7 @@ TEST(PressureMetrics, EachSensorsScalarsAreThoseTheMetricsReport) {
 }
 
 TEST(PressureMetrics, ARunWithoutPressureCsvIsAnErrorNamingTheDirectoryAndFile) {
-  const auto dir = testDir("missing");
+  const auto dir = mpsv::testing::freshTestDir();
   const Runs r = syntheticRuns(dir, false);
   try {
     mpsv::compare::pressureMetrics(r.scene, r.mps, r.foam);
@@ -355,7 +350,7 @@ std::string readText(const fs::path& file) {
 }
 
 TEST(PressureMetrics, CompareWritesTheMetricsTheSignalsAndTheReport) {
-  const auto dir = testDir("compare");
+  const auto dir = mpsv::testing::freshTestDir();
   syntheticRuns(dir);
   std::ofstream(dir / "scene.toml") << sceneText(dir / "experiment_P1.csv");
   const auto out = dir / "report";
@@ -403,7 +398,7 @@ TEST(PressureMetrics, CompareWritesTheMetricsTheSignalsAndTheReport) {
 }
 
 TEST(PressureMetrics, CompareStopsBeforeWritingWhenARunLacksPressureCsv) {
-  const auto dir = testDir("compare_missing");
+  const auto dir = mpsv::testing::freshTestDir();
   syntheticRuns(dir, false);
   std::ofstream(dir / "scene.toml") << sceneText(dir / "experiment_P1.csv");
   const auto out = dir / "report";
