@@ -5,8 +5,10 @@
 // (compare/metrics: front_x RMS relative difference, overflow volume) and against Martin & Moyce where the
 // scene has that reference. Resumable: a run whose run.json says it completed, made by the same command line from
 // the same scene text, is not run again; neither knows the solver's version, so after changing a solver pass
-// --rerun mps (or interFoam). Writes DIR/cost.csv and DIR/cost.json; reports/render_cost.py turns them into
-// cost.md, the self-contained cost.html and the figures.
+// --rerun mps (or interFoam). With --mps-replicas N each MPS rung runs N times, the replicas after the first with
+// their particles' start jittered (mps.initial_jitter, another mps.jitter_seed each): the spread of a rung
+// (compare/replica_spread.hpp) joins the GCI in the numerical uncertainty. Writes DIR/cost.csv and DIR/cost.json;
+// reports/render_cost.py turns them into cost.md, the self-contained cost.html and the figures.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -25,6 +27,7 @@
 #include "compare/gci.hpp"
 #include "compare/metrics.hpp"
 #include "compare/pressure_metrics.hpp"
+#include "compare/replica_spread.hpp"
 #include "scene/output_contract.hpp"
 
 namespace mpsv::app {
@@ -46,12 +49,15 @@ struct CostOptions {
   std::vector<double> front_window;
   // Runs of these codes run again although they completed (the solver changed since, for instance).
   std::vector<std::string> rerun;
+  int mps_replicas = 1;  // runs per MPS rung: the plain one, then N - 1 with a jittered start
+  double jitter = 1e-6;  // mps.initial_jitter of those replicas, in l0
 };
 
 struct Run {
   std::string code;   // "mps" or "interFoam", as the runs' run.json name themselves
   std::string level;  // as given on the command line
   double size = 0.0;  // l0 or cell [m]
+  int replica = 0;    // 0: the run as the scene gives it; k > 0: its start jittered with seed k
   std::string name;
   fs::path dir;
   std::string command;
@@ -134,30 +140,38 @@ std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::pa
   const std::string scene_file = shellQuote(fs::absolute(o.scene.scene).string());
   const std::string scene_hash = fileHash(o.scene.scene), program_hash = fileHash(self);
   std::vector<Run> runs;
-  auto add = [&](const std::string& code, const std::vector<std::string>& levels) {
+  auto add = [&](const std::string& code, const std::vector<std::string>& levels, int replica) {
     for (const auto& level : levels) {
-      Run r{code, level, parseLevel(level, scene), "", {}, "", scene_hash, program_hash};
+      Run r{code, level, parseLevel(level, scene), replica, "", {}, "", scene_hash, program_hash};
       r.name = fmt::format("{}_{:.4g}mm", code == "mps" ? "mps" : "foam", r.size * 1e3);
+      if (replica > 0) r.name += fmt::format("_r{}", replica);
       r.dir = out / "runs" / r.name;
       const std::string dir = shellQuote(fs::absolute(r.dir).string());
+      const std::string jitter =
+          replica > 0 ? fmt::format(" --set mps.initial_jitter={:.9g} --set mps.jitter_seed={}", o.jitter, replica)
+                      : std::string();
       if (code == "mps")
-        r.command =
-            fmt::format("OMP_DYNAMIC=false OMP_NUM_THREADS={} {} mps {}{} --set mps.l0={:.9g} --out {} --force --quiet",
-                        o.threads, shellQuote(self), scene_file, sets, r.size, dir);
+        r.command = fmt::format(
+            "OMP_DYNAMIC=false OMP_NUM_THREADS={} {} mps {}{}{} --set mps.l0={:.9g} --out {} --force --quiet",
+            o.threads, shellQuote(self), scene_file, sets, jitter, r.size, dir);
       else
         r.command = fmt::format("{} foam {}{} --set foam.cell={:.9g} --np {} --out {} --force --quiet",
                                 shellQuote(self), scene_file, sets, r.size, o.np, dir);
       // Every rung must be a valid scene before anything runs.
       auto overrides = o.scene.overrides();
       overrides.push_back({code == "mps" ? "mps.l0" : "foam.cell", fmt::format("{:.9g}", r.size)});
+      if (replica > 0) {
+        overrides.push_back({"mps.initial_jitter", fmt::format("{:.9g}", o.jitter)});
+        overrides.push_back({"mps.jitter_seed", std::to_string(replica)});
+      }
       loadScene(o.scene.scene, overrides);
       if (std::any_of(runs.begin(), runs.end(), [&](const Run& q) { return q.name == r.name; }))
         throw SceneError(fmt::format("level {} is given twice for {}", level, code));
       runs.push_back(r);
     }
   };
-  add("mps", o.mps_levels);
-  add("interFoam", o.foam_levels);
+  for (int replica = 0; replica < o.mps_replicas; ++replica) add("mps", o.mps_levels, replica);
+  add("interFoam", o.foam_levels, 0);
   // Coarse (cheap) runs first, so that an interrupted study has its cheap rungs.
   std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.size > b.size; });
   return runs;
@@ -195,7 +209,7 @@ json valueOrNull(const compare::Metric* m) { return m ? json(m->value) : json(nu
 json convergenceFit(const json& rows, const std::string& code) {
   std::vector<double> x, y;
   for (const auto& r : rows)
-    if (r["code"] == code && !r["reference"].get<bool>() && r["front_rms_error"].is_number() &&
+    if (r["code"] == code && r["replica"] == 0 && !r["reference"].get<bool>() && r["front_rms_error"].is_number() &&
         r["front_rms_error"].get<double>() > 0) {
       x.push_back(std::log(r["size"].get<double>()));
       y.push_back(std::log(r["front_rms_error"].get<double>()));
@@ -221,7 +235,8 @@ json convergenceFit(const json& rows, const std::string& code) {
 json cheapestReaching(const json& rows, const std::string& code, const std::string& error, double target) {
   const json* best = nullptr;
   for (const auto& r : rows)
-    if (r["code"] == code && !r["reference"].get<bool>() && r[error].is_number() && r[error].get<double>() <= target &&
+    if (r["code"] == code && r["replica"] == 0 && !r["reference"].get<bool>() && r[error].is_number() &&
+        r[error].get<double>() <= target &&
         (!best || r["wall_seconds"].get<double>() < (*best)["wall_seconds"].get<double>()))
       best = &r;
   if (!best) return nullptr;
@@ -260,40 +275,60 @@ json scalarResults(const Scene& scene, const compare::RunData& data, const compa
 }
 
 // Per code and scalar: the grid convergence index over the completed runs (Celik et al. 2008), h = l0 or the cell
-// size, with each run's wall time and, where the ladder gives an extrapolated value, its relative error against it
-// (the cost of accuracy against the code's own converged answer); and for each scalar both codes have, the
-// difference of their finest runs beside the combined numerical uncertainty sqrt(U_mps^2 + U_foam^2).
+// size, of each rung's mean over its replicas, and the replicas' spread; each run's wall time and, where the
+// ladder gives an extrapolated value, its relative error against it (the cost of accuracy against the code's own
+// converged answer). For each scalar both codes have: the difference of their finest rungs beside the combined
+// numerical uncertainty sqrt(U_mps^2 + U_foam^2), U = sqrt(U_gci^2 + U_spread^2), with the spread of the finest
+// rung's mean, and once more with that of one run (what `compare --study` holds a single run against).
 json uncertaintyOf(const json& rows) {
   json per_code = json::object();
-  std::map<std::string, std::map<std::string, GciResult>> results;
-  std::map<std::string, std::map<std::string, double>> finest;
+  struct Estimate {
+    GciResult gci;
+    ReplicaSpread finest;
+  };
+  std::map<std::string, std::map<std::string, Estimate>> results;
   for (const std::string code : {"mps", "interFoam"}) {
-    std::map<std::string, std::vector<GridLevel>> levels;
-    std::map<double, json> wall_of_size;
+    std::map<std::string, std::map<double, std::vector<double>>> values;  // scalar -> h -> replicas' values
+    std::map<double, json> wall_of_size;  // of the first replica that reports one
     for (const auto& r : rows)
       if (r["code"] == code && r.contains("scalars")) {
-        wall_of_size[r["size"].get<double>()] = r["wall_seconds"];
-        for (const auto& [name, value] : r["scalars"].items())
-          levels[name].push_back({r["size"].get<double>(), value.get<double>()});
+        const double h = r["size"].get<double>();
+        if (!wall_of_size.count(h) || r["replica"] == 0) wall_of_size[h] = r["wall_seconds"];
+        for (const auto& [name, value] : r["scalars"].items()) values[name][h].push_back(value.get<double>());
       }
     json code_json = json::object();
-    for (const auto& [name, ladder] : levels) {
+    for (const auto& [name, by_size] : values) {
+      std::vector<GridLevel> ladder;
+      std::vector<ReplicaSpread> spreads;
+      for (const auto& [h, replicas] : by_size) {
+        spreads.push_back(replicaSpread(replicas));
+        ladder.push_back({h, spreads.back().mean});
+      }
       const GciResult g = gridConvergenceIndex(ladder);
       json entry = toJson(g);
-      json values = json::array();
-      for (const GridLevel& l : ladder) {
-        json level = {{"h", l.h}, {"value", l.phi}, {"wall_seconds", wall_of_size[l.h]}};
+      json levels = json::array();
+      for (std::size_t k = 0; k < ladder.size(); ++k) {
+        const GridLevel& l = ladder[k];
+        json level = {{"h", l.h},
+                      {"value", l.phi},
+                      {"wall_seconds", wall_of_size[l.h]},
+                      {"replicas", by_size.at(l.h)},
+                      {"spread", toJson(spreads[k])}};
         level["error_vs_extrapolated"] = std::isfinite(g.phi_ext21) && g.phi_ext21 != 0.0
                                              ? json(std::abs(l.phi - g.phi_ext21) / std::abs(g.phi_ext21))
                                              : json(nullptr);
-        values.push_back(level);
+        levels.push_back(level);
       }
-      entry["ladder"] = values;
+      entry["ladder"] = levels;
+      // std::map orders h ascending: the finest rung is the first.
+      const Estimate e{g, spreads.front()};
+      const auto u_mean = numericalUncertainty(g, e.finest, SpreadOf::kMean);
+      const auto u_run = numericalUncertainty(g, e.finest, SpreadOf::kOneRun);
+      entry["finest_spread"] = toJson(e.finest);
+      entry["uncertainty_of_finest_mean"] = u_mean ? json(*u_mean) : json(nullptr);
+      entry["uncertainty_of_one_finest_run"] = u_run ? json(*u_run) : json(nullptr);
       code_json[name] = entry;
-      results[code].emplace(name, g);
-      const auto best = std::min_element(ladder.begin(), ladder.end(),
-                                         [](const GridLevel& a, const GridLevel& b) { return a.h < b.h; });
-      finest[code][name] = best->phi;
+      results[code].emplace(name, e);
     }
     per_code[code] = code_json;
   }
@@ -301,12 +336,21 @@ json uncertaintyOf(const json& rows) {
   for (const auto& [name, mps] : results["mps"]) {
     auto it = results["interFoam"].find(name);
     if (it == results["interFoam"].end()) continue;
-    const double difference = finest["mps"][name] - finest["interFoam"][name];
-    const std::optional<double> u = combinedUncertainty(mps, it->second);
-    between[name] = {{"mps_finest", finest["mps"][name]},
-                     {"interFoam_finest", finest["interFoam"][name]},
+    const Estimate& foam = it->second;
+    const double difference = mps.finest.mean - foam.finest.mean;
+    const auto combine = [&](SpreadOf of) -> std::optional<double> {
+      const auto a = numericalUncertainty(mps.gci, mps.finest, of), b = numericalUncertainty(foam.gci, foam.finest, of);
+      if (!a || !b) return std::nullopt;
+      return std::hypot(*a, *b);
+    };
+    const std::optional<double> u = combine(SpreadOf::kMean), u_run = combine(SpreadOf::kOneRun);
+    between[name] = {{"mps_finest", mps.finest.mean},
+                     {"interFoam_finest", foam.finest.mean},
+                     {"mps_replicas", mps.finest.count},
+                     {"interFoam_replicas", foam.finest.count},
                      {"difference", difference},
                      {"combined_uncertainty", u ? json(*u) : json(nullptr)},
+                     {"combined_uncertainty_one_run", u_run ? json(*u_run) : json(nullptr)},
                      {"verdict", !u                           ? "no estimate"
                                  : std::abs(difference) <= *u ? "within"
                                                               : "outside"}};
@@ -337,6 +381,7 @@ json measureRuns(const std::vector<Run>& runs, const Run& reference, const Scene
                 {"name", r.name},
                 {"level", r.level},
                 {"size", r.size},
+                {"replica", r.replica},
                 {"dir", r.dir.string()},
                 {"reference", &r == &reference},
                 {"status", contract::kFailed},
@@ -542,6 +587,13 @@ const RegisterCommand registration{
       sub.add_option("--rerun", o->rerun, "run these codes again although their runs completed: mps, interFoam")
           ->delimiter(',')
           ->check(CLI::IsMember({"mps", "interFoam"}));
+      sub.add_option("--mps-replicas", o->mps_replicas,
+                     "runs per MPS rung: the scene's own, then N - 1 with a jittered start (the round-off spread)")
+          ->check(CLI::Range(1, 100))
+          ->capture_default_str();
+      sub.add_option("--jitter", o->jitter, "mps.initial_jitter of the replicas after the first, in l0")
+          ->check(CLI::Range(1e-12, 0.1))
+          ->capture_default_str();
       sub.add_option("--front-window", o->front_window,
                      "T0,T1 [s]: time range of the front error instead of the scene's [comparison] front_window")
           ->delimiter(',');

@@ -48,15 +48,22 @@ void attachUncertainty(Comparison& comparison, const nlohmann::json& study, cons
                       h_mps.value_or(0), h_foam.value_or(0));
       continue;
     }
-    if (!b["combined_uncertainty"].is_number()) {
+    // The compared runs are single runs: with replicas, the study's spread of one run applies, not its mean's.
+    const char* key = b.contains("combined_uncertainty_one_run") ? "combined_uncertainty_one_run" : "combined_uncertainty";
+    if (!b[key].is_number()) {
       m.uncertainty_note = fmt::format("no estimate: a code's ladder gives none for {} (cost.json)", scalar);
       continue;
     }
     // overflow_final_relative is relative to q_foam; the study's uncertainty is absolute.
-    double u = b["combined_uncertainty"].get<double>();
+    double u = b[key].get<double>();
     if (m.name == "overflow_final_relative") u /= std::abs(b["interFoam_finest"].get<double>());
     m.uncertainty = u;
-    m.uncertainty_note = fmt::format("sqrt(U_mps^2 + U_foam^2) of {} from the study's GCI", scalar);
+    const int replicas = b.value("mps_replicas", 1);
+    m.uncertainty_note =
+        replicas > 1 ? fmt::format("sqrt(U_mps^2 + U_foam^2) of {} from the study's GCI and the spread of {} MPS "
+                                   "replicas (one run's)",
+                                   scalar, replicas)
+                     : fmt::format("sqrt(U_mps^2 + U_foam^2) of {} from the study's GCI", scalar);
   }
 }
 

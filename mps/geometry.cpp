@@ -179,6 +179,17 @@ void addFluidParticles(const Scene& scene, const WallGeometry& geometry, Particl
         particles.add(Kind::Fluid, p.x, p.y, scene.water.density, kWater);
       }
   }
+  if (scene.mps.initial_jitter > 0.0) {
+    // The shift is made from mt19937_64's bits directly (53 of them, uniform in [0, 1)), not by a standard
+    // distribution, whose algorithm the standard leaves open: the same seed gives the same start everywhere.
+    const double a = scene.mps.initial_jitter * l0;
+    std::mt19937_64 rng(scene.mps.jitter_seed);
+    const auto shift = [&] { return a * (2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0); };
+    for (std::size_t i = particles.firstFluid(); i < particles.size(); ++i) {
+      particles.x[i] += shift();
+      particles.y[i] += shift();
+    }
+  }
 }
 
 }  // namespace mpsv::mps

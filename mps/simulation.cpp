@@ -401,6 +401,8 @@ nlohmann::json Simulation::settings() const {
           {"n0_laplacian", kernel_.n0_lap},
           {"lambda", kernel_.lambda},
           {"wall_layers", m.wall_layers},
+          {"initial_jitter", m.initial_jitter},
+          {"jitter_seed", m.jitter_seed},
           {"schemes", scene_.schemes},
           {"parts", partSettingsJson()},
           {"effects", effects}};

@@ -31,9 +31,9 @@ def read_csv(path):
 
 
 def measured(runs, code, key):
-    """Completed, non-reference runs of a code with a positive value of `key` (log axes)."""
-    return [r for r in runs if r["code"] == code and not r["reference"] and isinstance(r.get(key), (int, float))
-            and r[key] > 0]
+    """Completed, non-reference runs of a code with a positive value of `key` (log axes); the first replica only."""
+    return [r for r in runs if r["code"] == code and not r["reference"] and not r.get("replica")
+            and isinstance(r.get(key), (int, float)) and r[key] > 0]
 
 
 def finish(fig, ax, title, out):
@@ -118,12 +118,19 @@ def figure_gci(cost, name, out):
             continue
         ladder = sorted(g["ladder"], key=lambda l: l["h"])
         h = np.array([l["h"] for l in ladder]) * 1e3
-        ax.plot(h, [l["value"] for l in ladder], "o-", color=COLOUR[code], label=LABEL[code])
+        replicated = any(len(l.get("replicas", [])) > 1 for l in ladder)
+        ax.plot(h, [l["value"] for l in ladder], "o-", color=COLOUR[code],
+                label=LABEL[code] + (" (mean of the replicas)" if replicated else ""))
+        if replicated:
+            for hk, l in zip(h, ladder):
+                ax.plot([hk] * len(l["replicas"]), l["replicas"], ".", color=COLOUR[code], alpha=0.5, ms=4)
         if g["phi_ext21"] is not None:
             ax.axhline(g["phi_ext21"], color=COLOUR[code], ls="--", lw=1,
                        label="%s extrapolated %.4g (p = %.2f)" % (LABEL[code], g["phi_ext21"], g["order"]))
-            ax.errorbar([h[0]], [ladder[0]["value"]], yerr=[g["uncertainty21"]], color=COLOUR[code], capsize=5, lw=2,
-                        label="%s GCI_fine %.2g %%" % (LABEL[code], 100 * g["gci_fine21"]))
+            u = g.get("uncertainty_of_finest_mean") or g["uncertainty21"]
+            ax.errorbar([h[0]], [ladder[0]["value"]], yerr=[u], color=COLOUR[code], capsize=5, lw=2,
+                        label="%s GCI_fine %.2g %%%s" % (LABEL[code], 100 * g["gci_fine21"],
+                                                         " with the replicas' spread" if replicated else ""))
         else:
             ax.plot([], [], " ", label="%s: no estimate (%s)" % (LABEL[code], g["status"]))
     ax.set_xscale("log")
@@ -165,19 +172,25 @@ def gci_rows(cost):
     for code in CODES:
         for name, g in sorted(unc.get("per_code", {}).get(code, {}).items()):
             finest = min(g["ladder"], key=lambda l: l["h"]) if g["ladder"] else None
+            spread = g.get("finest_spread") or {}
             rows.append([LABEL[code], name, str(len(g["ladder"])), fmt(finest["value"] if finest else None, "%.5g"),
                          g["status"], fmt(g.get("order"), "%.2f"), fmt(g.get("phi_ext21"), "%.5g"),
                          fmt(None if g.get("gci_fine21") is None else 100 * g["gci_fine21"], "%.2f"),
-                         fmt(g.get("uncertainty21"), "%.3g")])
+                         fmt(g.get("uncertainty21"), "%.3g"), str(spread.get("count", 1)),
+                         fmt(spread.get("standard_deviation"), "%.3g"), fmt(g.get("uncertainty_of_finest_mean"), "%.3g"),
+                         fmt(g.get("uncertainty_of_one_finest_run"), "%.3g")])
     between = []
     for name, b in sorted(unc.get("between_codes", {}).items()):
         between.append([name, fmt(b["mps_finest"], "%.5g"), fmt(b["interFoam_finest"], "%.5g"),
-                        fmt(b["difference"], "%+.3g"), fmt(b["combined_uncertainty"], "%.3g"), b["verdict"]])
+                        fmt(b["difference"], "%+.3g"), fmt(b["combined_uncertainty"], "%.3g"),
+                        fmt(b.get("combined_uncertainty_one_run"), "%.3g"), b["verdict"]])
     return rows, between
 
 
-GCI_HEAD = ["code", "quantity", "levels", "finest value", "status", "p", "extrapolated", "GCI_fine [%]", "U (abs)"]
-BETWEEN_HEAD = ["quantity", "MPS finest", "interFoam finest", "difference", "sqrt(U_mps^2 + U_foam^2)", "verdict"]
+GCI_HEAD = ["code", "quantity", "levels", "finest value", "status", "p", "extrapolated", "GCI_fine [%]", "U_gci (abs)",
+            "replicas", "s (finest)", "U of the mean", "U of one run"]
+BETWEEN_HEAD = ["quantity", "MPS finest", "interFoam finest", "difference", "sqrt(U_mps^2 + U_foam^2)",
+                "the same for one run", "verdict"]
 
 
 def stage_rows(stages):
@@ -294,7 +307,8 @@ def main(out_dir):
         header += ["arrival mean dT", "arrival mean |dT|", "arrival RMS"]
     table = []
     for r in runs:
-        row = [LABEL[r["code"]] + (" (reference)" if r["reference"] else ""), r["level"], "%.4g" % (1e3 * r["size"]),
+        level = r["level"] + (" (replica %d)" % r["replica"] if r.get("replica") else "")
+        row = [LABEL[r["code"]] + (" (reference)" if r["reference"] else ""), level, "%.4g" % (1e3 * r["size"]),
                fmt(r["elements"], "%d"), fmt(r["steps"], "%d"), fmt(r["wall_seconds"], "%.2f"),
                fmt(r["front_rms_error"], "%.4f"), fmt(r["front_max_error"], "%.4f")]
         if cost["has_reservoir"]:
@@ -332,7 +346,10 @@ def main(out_dir):
     md += ["## Findings", ""] + ["- " + s for s in findings] + ["", "## Ladder", "", md_table(header, table), ""]
     gci_note = ("Numerical uncertainty: the grid convergence index of Celik et al. (2008) per code and quantity over "
                 "its completed runs (h = l0 or cell size); 'no estimate' where the finest three levels are "
-                "oscillatory, divergent, too close (ratio < 1.3) or fewer than three.")
+                "oscillatory, divergent, too close (ratio < 1.3) or fewer than three. Where a rung has replicas "
+                "(runs whose start differs by a round-off-sized jitter), the GCI is that of the rungs' means and the "
+                "finest rung's spread s joins it: U = sqrt(U_gci^2 + U_s^2), U_s = t s / sqrt(N) for the mean and "
+                "t s sqrt(1 + 1/N) for one run (Student's t, 95 %).")
     md += ["## Numerical uncertainty", "", gci_note, "", md_table(GCI_HEAD, gci_table), ""]
     if between_table:
         md += ["Between the codes (finest runs):", "", md_table(BETWEEN_HEAD, between_table), ""]

@@ -84,7 +84,14 @@ std::vector<TableDeclaration> makeLayout() {
                   "a factor on the free-fall speed sqrt(2 |g| H_domain); faster fluid stops the run")
             .range(0.0, 1e3)
             .above(0.0)
-            .byDefault(3.0)}},
+            .byDefault(3.0),
+        S::number("initial_jitter",
+                  "a random shift of every fluid particle's start, uniform in [-a, a] in x and y, to measure how far "
+                  "a run moves under a perturbation of round-off size (0: none)",
+                  "l0")
+            .range(0.0, 0.1)
+            .byDefault(0.0),
+        S::integer("jitter_seed", "a random seed for the initial jitter").range(0.0, 9.2e18).byDefault(std::int64_t{1})}},
       {"foam",
        parser,
        "the interFoam case",

@@ -320,6 +320,8 @@ void readMps(TableReader& root, Scene& s) {
   m.re_density = v.number("re_density");
   m.re_laplacian = v.number("re_laplacian");
   m.max_speed_factor = v.number("max_speed_factor");
+  m.initial_jitter = v.number("initial_jitter");
+  m.jitter_seed = static_cast<std::uint64_t>(v.integer("jitter_seed"));
   m.wall_layers = v.has("wall_layers") ? static_cast<int>(v.integer("wall_layers"))
                                        : static_cast<int>(std::ceil(m.re_laplacian - 0.5)) + 1;
   const auto& registry = PartRegistry::instance();

@@ -72,6 +72,10 @@ struct MpsNumerics {
   // A fluid speed above max_speed_factor * sqrt(2 |g| H), H the domain's height (free fall over the whole
   // domain), stops the run as diverged.
   double max_speed_factor = 3.0;
+  // Each fluid particle starts shifted by up to initial_jitter * l0 in x and y (mt19937_64 from jitter_seed): runs
+  // that differ only in the seed show the spread that round-off alone gives a chaotic flow.
+  double initial_jitter = 0.0;
+  std::uint64_t jitter_seed = 1;
 };
 
 struct FoamNumerics {

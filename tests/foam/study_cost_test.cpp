@@ -7,6 +7,7 @@
 #include "browser_check.hpp"
 #include "compare/gci.hpp"
 #include "compare/metrics.hpp"
+#include "compare/replica_spread.hpp"
 #include "foam_test_util.hpp"
 #include "scene/scene.hpp"
 
@@ -235,4 +236,75 @@ TEST(StudyCost, EditedSceneOrRebuiltBinaryRunsAgain) {
   ASSERT_EQ(rebuilt.status, 0) << rebuilt.output;
   EXPECT_NE(rebuilt.output.find("running mps_14.6mm"), std::string::npos) << rebuilt.output;
   EXPECT_NE(rebuilt.output.find("foam_14.6mm already completed"), std::string::npos) << rebuilt.output;
+}
+
+// With --mps-replicas each MPS rung runs three times, the second and third with a jittered start (seeds 1 and 2):
+// the GCI is that of the rungs' means, each rung reports its spread, and the uncertainties of the finest rung's
+// mean and of one run are the GCI's and the spread's root sum of squares; foam, with one run per rung, has none.
+TEST(StudyCost, ReplicasJoinTheirSpreadToTheGci) {
+  MPSV_REQUIRE_OPENFOAM();
+  const auto dir = outputDir("study_cost_replicas");
+  fs::remove_all(dir);
+  const auto r = shell(fmt::format("'{}' study-cost '{}' --out '{}' {} --mps-levels L/10,L/14,L/20 --mps-replicas 3 "
+                                   "--jitter 0.01 --foam-levels L/10,L/14,L/20",
+                                   MPSV_BINARY, sceneFile("dam_break.toml").string(), dir.string(), kSets),
+                       fs::path(dir.string() + ".out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto cost = readJson(dir / "cost.json");
+  ASSERT_EQ(cost["runs"].size(), 12u);
+  for (int replica : {1, 2}) {
+    const auto* row = rowNamed(cost, fmt::format("mps_7.3mm_r{}", replica));
+    ASSERT_NE(row, nullptr) << replica;
+    EXPECT_EQ((*row)["replica"], replica);
+    const auto settings = readJson(fs::path((*row)["dir"].get<std::string>()) / "run.json")["settings"];
+    EXPECT_EQ(settings["initial_jitter"], 0.01);
+    EXPECT_EQ(settings["jitter_seed"], replica);
+  }
+  EXPECT_EQ(readJson(dir / "runs" / "mps_7.3mm" / "run.json")["settings"]["initial_jitter"], 0.0);
+
+  const auto& unc = cost["uncertainty"];
+  int spread_seen = 0;
+  for (const auto& [name, g] : unc["per_code"]["mps"].items()) {
+    SCOPED_TRACE(name);
+    std::map<double, std::vector<double>> by_size;
+    for (const auto& row : cost["runs"])
+      if (row["code"] == "mps" && row["scalars"].contains(name))
+        by_size[row["size"].get<double>()].push_back(row["scalars"][name].get<double>());
+    std::vector<mpsv::GridLevel> means;
+    for (const auto& [h, values] : by_size) means.push_back({h, mpsv::replicaSpread(values).mean});
+    const mpsv::GciResult expected = mpsv::gridConvergenceIndex(means);
+    EXPECT_EQ(g["status"], mpsv::toJson(expected)["status"]);
+    const mpsv::ReplicaSpread finest = mpsv::replicaSpread(by_size.begin()->second);
+    EXPECT_EQ(g["finest_spread"]["count"], finest.count);
+    if (!finest.hasEstimate()) continue;
+    EXPECT_DOUBLE_EQ(g["finest_spread"]["standard_deviation"].get<double>(), finest.standard_deviation);
+    spread_seen += finest.standard_deviation > 0.0;
+    if (expected.hasEstimate()) {
+      EXPECT_DOUBLE_EQ(g["phi_ext21"].get<double>(), expected.phi_ext21);
+      EXPECT_DOUBLE_EQ(g["uncertainty_of_finest_mean"].get<double>(),
+                       std::hypot(expected.uncertainty21, finest.uncertainty_of_mean));
+      EXPECT_DOUBLE_EQ(g["uncertainty_of_one_finest_run"].get<double>(),
+                       std::hypot(expected.uncertainty21, finest.uncertainty_of_run));
+    } else {
+      EXPECT_TRUE(g["uncertainty_of_finest_mean"].is_null());
+    }
+  }
+  EXPECT_GT(spread_seen, 0) << "a jitter of 1 % of l0 moves some scalar of the finest rung";
+  for (const auto& [name, g] : unc["per_code"]["interFoam"].items()) {
+    EXPECT_EQ(g["finest_spread"]["count"], 1) << name;
+    EXPECT_EQ(g["uncertainty_of_finest_mean"], g["uncertainty21"]) << name;
+  }
+  for (const auto& [name, b] : unc["between_codes"].items()) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(b["mps_replicas"], 3);
+    if (!b["combined_uncertainty"].is_number()) continue;
+    EXPECT_GE(b["combined_uncertainty_one_run"].get<double>(), b["combined_uncertainty"].get<double>());
+    EXPECT_EQ(b["verdict"], std::abs(b["difference"].get<double>()) <= b["combined_uncertainty"].get<double>()
+                                ? "within"
+                                : "outside");
+  }
+  std::stringstream md;
+  md << std::ifstream(dir / "cost.md").rdbuf();
+  EXPECT_NE(md.str().find("(replica 2)"), std::string::npos);
+  EXPECT_NE(md.str().find("U of one run"), std::string::npos);
 }
