@@ -49,6 +49,9 @@ struct CostOptions {
   std::vector<double> front_window;
   // Runs of these codes run again although they completed (the solver changed since, for instance).
   std::vector<std::string> rerun;
+  // Reuse a completed run made by another build of mpsverify (same command line and scene text): to measure a study
+  // again with a newer comparator when the solvers did not change. cost.json names each run's build.
+  bool reuse_other_builds = false;
   int mps_replicas = 1;  // runs per MPS rung: the plain one, then N - 1 with a jittered start
   double jitter = 1e-6;  // mps.initial_jitter of those replicas, in l0
 };
@@ -119,10 +122,11 @@ fs::path recordOf(const fs::path& out, const Run& r) { return out / "logs" / (r.
 // Done when it completed and was made by this very command line from this very scene text by this very binary (a
 // changed --set, an edited scene file or a rebuilt solver must not be reused: a ladder of runs from two builds
 // mixes their round-off, which moves a splashing run's overflow by percents).
-bool alreadyDone(const fs::path& out, const Run& r) {
+bool alreadyDone(const fs::path& out, const Run& r, bool any_build) {
   const json record = readJsonFile(recordOf(out, r));
   return runCompleted(r.dir) && record.is_object() && record.value("command", "") == r.command &&
-         record.value("scene_hash", "") == r.scene_hash && record.value("program_hash", "") == r.program_hash;
+         record.value("scene_hash", "") == r.scene_hash &&
+         (any_build || record.value("program_hash", "") == r.program_hash);
 }
 
 // A hash of a file's bytes.
@@ -177,8 +181,8 @@ std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::pa
   return runs;
 }
 
-void execute(const fs::path& out, const Run& r, std::size_t k, std::size_t total, bool rerun) {
-  if (!rerun && alreadyDone(out, r)) {
+void execute(const fs::path& out, const Run& r, std::size_t k, std::size_t total, bool rerun, bool any_build) {
+  if (!rerun && alreadyDone(out, r, any_build)) {
     fmt::print("study-cost: {} already completed\n", r.name);
     return;
   }
@@ -320,6 +324,10 @@ json uncertaintyOf(const json& rows) {
         levels.push_back(level);
       }
       entry["ladder"] = levels;
+      std::vector<Rung> rungs;
+      for (const auto& [h, replicas] : by_size) rungs.push_back({h, replicas});
+      const auto range = bootstrapExtrapolation(rungs);
+      entry["extrapolated_range"] = range ? toJson(*range) : json(nullptr);
       // std::map orders h ascending: the finest rung is the first.
       const Estimate e{g, spreads.front()};
       const auto u_mean = numericalUncertainty(g, e.finest, SpreadOf::kMean);
@@ -349,6 +357,10 @@ json uncertaintyOf(const json& rows) {
                      {"mps_replicas", mps.finest.count},
                      {"interFoam_replicas", foam.finest.count},
                      {"difference", difference},
+                     {"extrapolated_relative_difference",
+                      mps.gci.hasEstimate() && foam.gci.hasEstimate() && foam.gci.phi_ext21 != 0.0
+                          ? json((mps.gci.phi_ext21 - foam.gci.phi_ext21) / std::abs(foam.gci.phi_ext21))
+                          : json(nullptr)},
                      {"combined_uncertainty", u ? json(*u) : json(nullptr)},
                      {"combined_uncertainty_one_run", u_run ? json(*u_run) : json(nullptr)},
                      {"verdict", !u                           ? "no estimate"
@@ -518,6 +530,20 @@ void printStudy(const CostOptions& o, const json& summary, const fs::path& out) 
         b["mps_finest"].get<double>(), b["interFoam_finest"].get<double>(), b["difference"].get<double>(),
         b["combined_uncertainty"].is_number() ? fmt::format("{:.3g}", b["combined_uncertainty"].get<double>()) : "none",
         b["verdict"].get<std::string>());
+  // The extrapolated values, each with the range its replicas' spread allows (a code with one run per rung has none).
+  for (const auto& [name, b] : summary["uncertainty"]["between_codes"].items()) {
+    if (!b["extrapolated_relative_difference"].is_number()) continue;
+    std::string line = name + " extrapolated:";
+    for (const std::string code : {"mps", "interFoam"}) {
+      const json& g = summary["uncertainty"]["per_code"][code][name];
+      line += fmt::format(" {} {:.5g}", code == "mps" ? "MPS" : "interFoam", g["phi_ext21"].get<double>());
+      if (g["extrapolated_range"].is_object())
+        line += fmt::format(" (replicas' 95 % range {:.5g} to {:.5g})", g["extrapolated_range"]["low_2.5"].get<double>(),
+                            g["extrapolated_range"]["high_97.5"].get<double>());
+      line += code == "mps" ? "," : "";
+    }
+    fmt::print("{}; relative difference {:+.3g}\n", line, b["extrapolated_relative_difference"].get<double>());
+  }
   fmt::print("report: {}\n", (out / "cost.html").string());
 }
 
@@ -537,7 +563,8 @@ int runStudy(const CostOptions& o) {
   const std::string load_start = loadAverage(), started = utcNow();
   for (std::size_t k = 0; k < runs.size(); ++k)
     execute(out, runs[k], k, runs.size(),
-            std::any_of(o.rerun.begin(), o.rerun.end(), [&](const std::string& c) { return c == runs[k].code; }));
+            std::any_of(o.rerun.begin(), o.rerun.end(), [&](const std::string& c) { return c == runs[k].code; }),
+            o.reuse_other_builds);
 
   // The reference: the finest interFoam run that completed.
   const Run* reference = nullptr;
@@ -546,7 +573,11 @@ int runStudy(const CostOptions& o) {
   if (!reference) throw std::runtime_error("study-cost: no interFoam run completed, so there is no reference");
 
   const json rows = measureRuns(runs, *reference, scene, out);
-  const json summary = summarise(o, scene, *reference, rows, started, load_start);
+  json summary = summarise(o, scene, *reference, rows, started, load_start);
+  summary["program_hash"] = runs.front().program_hash;
+  summary["runs_from_other_builds"] = std::count_if(rows.begin(), rows.end(), [&](const json& r) {
+    return r.contains("measured") && r["measured"].value("program_hash", "") != runs.front().program_hash;
+  });
   std::ofstream(out / "cost.json") << summary.dump(2) << "\n";
   writeCsv(out / "cost.csv", rows);
 
@@ -556,6 +587,9 @@ int runStudy(const CostOptions& o) {
     throw std::runtime_error(fmt::format("rendering the cost report failed; see {}", (out / "render.log").string()));
 
   printStudy(o, summary, out);
+  if (summary["runs_from_other_builds"].get<long>() > 0)
+    fmt::print("study-cost: {} runs were made by another build of mpsverify (cost.json runs[].measured.program_hash)\n",
+               summary["runs_from_other_builds"].get<long>());
   const int failed = static_cast<int>(
       std::count_if(rows.begin(), rows.end(), [](const json& r) { return r["status"] != contract::kCompleted; }));
   return failed ? 1 : 0;
@@ -587,6 +621,8 @@ const RegisterCommand registration{
       sub.add_option("--rerun", o->rerun, "run these codes again although their runs completed: mps, interFoam")
           ->delimiter(',')
           ->check(CLI::IsMember({"mps", "interFoam"}));
+      sub.add_flag("--reuse-other-builds", o->reuse_other_builds,
+                   "reuse completed runs made by another build of mpsverify (the solvers unchanged)");
       sub.add_option("--mps-replicas", o->mps_replicas,
                      "runs per MPS rung: the scene's own, then N - 1 with a jittered start (the round-off spread)")
           ->check(CLI::Range(1, 100))

@@ -1,8 +1,10 @@
 // Type A spread of replicas at 95 % coverage; formulas in replica_spread.hpp.
 #include "compare/replica_spread.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -59,6 +61,44 @@ nlohmann::json toJson(const ReplicaSpread& s) {
           {"coverage_factor", number(s.coverage_factor)},
           {"uncertainty_of_mean", number(s.uncertainty_of_mean)},
           {"uncertainty_of_run", number(s.uncertainty_of_run)}};
+}
+
+std::optional<ExtrapolationRange> bootstrapExtrapolation(std::span<const Rung> rungs, int samples, std::uint64_t seed) {
+  if (std::none_of(rungs.begin(), rungs.end(), [](const Rung& r) { return r.replicas.size() >= 2; })) return std::nullopt;
+  std::mt19937_64 rng(seed);
+  std::vector<GridLevel> levels(rungs.size());
+  std::vector<double> extrapolated;
+  extrapolated.reserve(static_cast<std::size_t>(samples));
+  for (int k = 0; k < samples; ++k) {
+    for (std::size_t j = 0; j < rungs.size(); ++j) {
+      const auto& r = rungs[j].replicas;
+      double sum = 0.0;
+      for (std::size_t n = 0; n < r.size(); ++n) sum += r[rng() % r.size()];
+      levels[j] = {rungs[j].h, sum / static_cast<double>(r.size())};
+    }
+    const GciResult g = gridConvergenceIndex(levels);
+    if (g.hasEstimate()) extrapolated.push_back(g.phi_ext21);
+  }
+  if (extrapolated.empty()) return std::nullopt;
+  std::sort(extrapolated.begin(), extrapolated.end());
+  const auto at = [&](double q) {
+    return extrapolated[static_cast<std::size_t>(std::lround(q * static_cast<double>(extrapolated.size() - 1)))];
+  };
+  ExtrapolationRange out;
+  out.samples = samples;
+  out.no_estimate_share = 1.0 - static_cast<double>(extrapolated.size()) / samples;
+  out.low = at(0.025);
+  out.median = at(0.5);
+  out.high = at(0.975);
+  return out;
+}
+
+nlohmann::json toJson(const ExtrapolationRange& r) {
+  return {{"samples", r.samples},
+          {"no_estimate_share", r.no_estimate_share},
+          {"low_2.5", r.low},
+          {"median", r.median},
+          {"high_97.5", r.high}};
 }
 
 }  // namespace mpsv

@@ -12,7 +12,9 @@
 
 #include <limits>
 #include <optional>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,5 +50,29 @@ std::optional<double> numericalUncertainty(const GciResult& gci, const ReplicaSp
 
 // All fields; NaN as null.
 nlohmann::json toJson(const ReplicaSpread& spread);
+
+// The extrapolated value's range under the replicas' spread, by bootstrap (Efron & Tibshirani 1993, ch. 13,
+// percentile interval): each sample redraws every rung's replicas with replacement, takes the means and applies
+// gridConvergenceIndex; the 2.5, 50 and 97.5 % points of the samples' phi_ext21, and the share of samples that
+// give no estimate. A three-rung extrapolation amplifies the means' noise (the order p follows from their
+// differences), so a between-code comparison of extrapolated values is decided only outside this range.
+struct ExtrapolationRange {
+  int samples = 0;
+  double no_estimate_share = 0.0;
+  double low = ReplicaSpread::kNaN;  // 2.5 %
+  double median = ReplicaSpread::kNaN;
+  double high = ReplicaSpread::kNaN;  // 97.5 %
+};
+
+struct Rung {
+  double h = 0.0;
+  std::vector<double> replicas;
+};
+
+// None when no rung has two replicas or no sample gives an estimate. Deterministic: mt19937_64 from `seed`.
+std::optional<ExtrapolationRange> bootstrapExtrapolation(std::span<const Rung> rungs, int samples = 4000,
+                                                         std::uint64_t seed = 1);
+
+nlohmann::json toJson(const ExtrapolationRange& range);
 
 }  // namespace mpsv

@@ -236,6 +236,17 @@ TEST(StudyCost, EditedSceneOrRebuiltBinaryRunsAgain) {
   ASSERT_EQ(rebuilt.status, 0) << rebuilt.output;
   EXPECT_NE(rebuilt.output.find("running mps_14.6mm"), std::string::npos) << rebuilt.output;
   EXPECT_NE(rebuilt.output.find("foam_14.6mm already completed"), std::string::npos) << rebuilt.output;
+
+  // Unless asked to reuse another build's runs: then it is measured as it is, and the study says so.
+  std::ofstream(record) << r.dump(2);
+  const auto reused = shell(fmt::format("'{}' study-cost '{}' --out '{}' --set time.end=0.02 --mps-levels L/10 "
+                                        "--foam-levels L/10 --reuse-other-builds",
+                                        MPSV_BINARY, scene.string(), (dir / "study").string()),
+                            fs::path(dir.string() + ".reused.out"));
+  ASSERT_EQ(reused.status, 0) << reused.output;
+  EXPECT_NE(reused.output.find("mps_14.6mm already completed"), std::string::npos) << reused.output;
+  EXPECT_NE(reused.output.find("1 runs were made by another build"), std::string::npos) << reused.output;
+  EXPECT_EQ(readJson(dir / "study" / "cost.json")["runs_from_other_builds"], 1);
 }
 
 // With --mps-replicas each MPS rung runs three times, the second and third with a jittered start (seeds 1 and 2):
@@ -281,6 +292,8 @@ TEST(StudyCost, ReplicasJoinTheirSpreadToTheGci) {
     spread_seen += finest.standard_deviation > 0.0;
     if (expected.hasEstimate()) {
       EXPECT_DOUBLE_EQ(g["phi_ext21"].get<double>(), expected.phi_ext21);
+      ASSERT_TRUE(g["extrapolated_range"].is_object());  // the bootstrap over the replicas
+      EXPECT_LE(g["extrapolated_range"]["low_2.5"].get<double>(), g["extrapolated_range"]["high_97.5"].get<double>());
       EXPECT_DOUBLE_EQ(g["uncertainty_of_finest_mean"].get<double>(),
                        std::hypot(expected.uncertainty21, finest.uncertainty_of_mean));
       EXPECT_DOUBLE_EQ(g["uncertainty_of_one_finest_run"].get<double>(),
@@ -293,6 +306,7 @@ TEST(StudyCost, ReplicasJoinTheirSpreadToTheGci) {
   for (const auto& [name, g] : unc["per_code"]["interFoam"].items()) {
     EXPECT_EQ(g["finest_spread"]["count"], 1) << name;
     EXPECT_EQ(g["uncertainty_of_finest_mean"], g["uncertainty21"]) << name;
+    EXPECT_TRUE(g["extrapolated_range"].is_null()) << name;
   }
   for (const auto& [name, b] : unc["between_codes"].items()) {
     SCOPED_TRACE(name);

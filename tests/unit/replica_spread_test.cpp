@@ -64,3 +64,39 @@ TEST(ReplicaSpread, JoinsTheGciAsARootSumOfSquares) {
   const std::vector<GridLevel> two{{1.0, 2.0}, {2.0, 5.0}};
   EXPECT_FALSE(numericalUncertainty(gridConvergenceIndex(two), s, SpreadOf::kMean).has_value());
 }
+
+TEST(ReplicaSpread, BootstrapOfReplicasWithoutSpreadIsTheExtrapolationItself) {
+  // phi = 1 + h^2 on h = 1, 2, 4, every replica equal: each sample extrapolates to 1 exactly.
+  const std::vector<Rung> rungs{{1.0, {2.0, 2.0}}, {2.0, {5.0, 5.0, 5.0}}, {4.0, {17.0}}};
+  const auto r = bootstrapExtrapolation(rungs, 200);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->samples, 200);
+  EXPECT_EQ(r->no_estimate_share, 0.0);
+  EXPECT_NEAR(r->low, 1.0, 1e-12);
+  EXPECT_NEAR(r->median, 1.0, 1e-12);
+  EXPECT_NEAR(r->high, 1.0, 1e-12);
+  const std::vector<Rung> single{{1.0, {2.0}}, {2.0, {5.0}}, {4.0, {17.0}}};
+  EXPECT_FALSE(bootstrapExtrapolation(single).has_value());  // nothing to resample
+}
+
+TEST(ReplicaSpread, BootstrapRangeHoldsTheTrueValueAndWidensWithTheSpread) {
+  // The same ladder with replicas +-d about each value (mean unchanged): the range holds phi0 = 1, is the same
+  // for the same seed, and is wider for a larger d.
+  const auto ladder = [](double d) {
+    return std::vector<Rung>{{1.0, {2.0 - d, 2.0, 2.0 + d}}, {2.0, {5.0 - d, 5.0, 5.0 + d}}, {4.0, {17.0 - d, 17.0, 17.0 + d}}};
+  };
+  const auto narrow = bootstrapExtrapolation(ladder(0.05)), wide = bootstrapExtrapolation(ladder(0.2));
+  ASSERT_TRUE(narrow && wide);
+  EXPECT_LT(narrow->low, 1.0);
+  EXPECT_GT(narrow->high, 1.0);
+  EXPECT_LE(narrow->low, narrow->median);
+  EXPECT_LE(narrow->median, narrow->high);
+  EXPECT_GT(wide->high - wide->low, 2.0 * (narrow->high - narrow->low));
+  EXPECT_EQ(bootstrapExtrapolation(ladder(0.05))->high, narrow->high);
+  // Replicas that overlap the next rung make some samples non-monotone: those are counted, not extrapolated.
+  const std::vector<Rung> noisy{{1.0, {1.0, 3.0}}, {2.0, {2.0, 4.0}}, {4.0, {5.0, 7.0}}};
+  const auto r = bootstrapExtrapolation(noisy, 1000);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_GT(r->no_estimate_share, 0.0);
+  EXPECT_LT(r->no_estimate_share, 1.0);
+}
