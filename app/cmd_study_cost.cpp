@@ -64,6 +64,7 @@ struct Run {
   std::string name;
   fs::path dir;
   std::string command;
+  std::string program;       // the mpsverify binary the command calls
   std::string scene_hash;    // of the scene file's text: an edited scene is not the scene the run was made from
   std::string program_hash;  // of the mpsverify binary: a rebuilt solver is not the solver the run was made with
 };
@@ -122,10 +123,16 @@ fs::path recordOf(const fs::path& out, const Run& r) { return out / "logs" / (r.
 // Done when it completed and was made by this very command line from this very scene text by this very binary (a
 // changed --set, an edited scene file or a rebuilt solver must not be reused: a ladder of runs from two builds
 // mixes their round-off, which moves a splashing run's overflow by percents).
+// The binary's path is not part of what a run is (its hash is): a study measured again from a copy of the same
+// build, or with --reuse-other-builds from a newer one elsewhere, compares the rest of the command line.
 bool alreadyDone(const fs::path& out, const Run& r, bool any_build) {
   const json record = readJsonFile(recordOf(out, r));
-  return runCompleted(r.dir) && record.is_object() && record.value("command", "") == r.command &&
-         record.value("scene_hash", "") == r.scene_hash &&
+  if (!runCompleted(r.dir) || !record.is_object()) return false;
+  std::string command = record.value("command", "");
+  const std::string program = shellQuote(record.value("program", ""));
+  if (record.contains("program") && command.find(program) != std::string::npos)
+    command.replace(command.find(program), program.size(), shellQuote(r.program));
+  return command == r.command && record.value("scene_hash", "") == r.scene_hash &&
          (any_build || record.value("program_hash", "") == r.program_hash);
 }
 
@@ -146,7 +153,7 @@ std::vector<Run> planRuns(const CostOptions& o, const Scene& scene, const fs::pa
   std::vector<Run> runs;
   auto add = [&](const std::string& code, const std::vector<std::string>& levels, int replica) {
     for (const auto& level : levels) {
-      Run r{code, level, parseLevel(level, scene), replica, "", {}, "", scene_hash, program_hash};
+      Run r{code, level, parseLevel(level, scene), replica, "", {}, "", self, scene_hash, program_hash};
       r.name = fmt::format("{}_{:.4g}mm", code == "mps" ? "mps" : "foam", r.size * 1e3);
       if (replica > 0) r.name += fmt::format("_r{}", replica);
       r.dir = out / "runs" / r.name;
@@ -189,6 +196,7 @@ void execute(const fs::path& out, const Run& r, std::size_t k, std::size_t total
   fmt::print("study-cost: running {} ({}/{})\n", r.name, k + 1, total);
   std::fflush(stdout);
   json record = {{"command", r.command},
+                 {"program", r.program},
                  {"scene_hash", r.scene_hash},
                  {"program_hash", r.program_hash},
                  {"started", utcNow()},

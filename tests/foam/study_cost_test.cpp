@@ -237,15 +237,19 @@ TEST(StudyCost, EditedSceneOrRebuiltBinaryRunsAgain) {
   EXPECT_NE(rebuilt.output.find("running mps_14.6mm"), std::string::npos) << rebuilt.output;
   EXPECT_NE(rebuilt.output.find("foam_14.6mm already completed"), std::string::npos) << rebuilt.output;
 
-  // Unless asked to reuse another build's runs: then it is measured as it is, and the study says so.
+  // Unless asked to reuse another build's runs: then it is measured as it is, and the study says so. The binary's
+  // path is no part of a run's identity: a copy elsewhere (here of the same build) finds the runs done.
   std::ofstream(record) << r.dump(2);
+  fs::create_directories(dir / "copy");
+  fs::copy_file(MPSV_BINARY, dir / "copy" / "mpsverify", fs::copy_options::overwrite_existing);
   const auto reused = shell(fmt::format("'{}' study-cost '{}' --out '{}' --set time.end=0.02 --mps-levels L/10 "
                                         "--foam-levels L/10 --reuse-other-builds",
-                                        MPSV_BINARY, scene.string(), (dir / "study").string()),
+                                        (dir / "copy" / "mpsverify").string(), scene.string(), (dir / "study").string()),
                             fs::path(dir.string() + ".reused.out"));
   ASSERT_EQ(reused.status, 0) << reused.output;
   EXPECT_NE(reused.output.find("mps_14.6mm already completed"), std::string::npos) << reused.output;
   EXPECT_NE(reused.output.find("1 runs were made by another build"), std::string::npos) << reused.output;
+  EXPECT_NE(reused.output.find("foam_14.6mm already completed"), std::string::npos) << reused.output;
   EXPECT_EQ(readJson(dir / "study" / "cost.json")["runs_from_other_builds"], 1);
 }
 
