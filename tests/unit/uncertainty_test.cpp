@@ -79,3 +79,18 @@ TEST(Uncertainty, NoVerdictForOtherResolutionsOrWithoutAnEstimate) {
       attachUncertainty(c, json{{"scene", "runup"}}, run("mps", "l0", 0.0025), run("interFoam", "cell", 0.005)),
       std::runtime_error);
 }
+
+TEST(Uncertainty, WithReplicasASingleRunIsHeldAgainstTheSpreadOfOneRun) {
+  // A study with five MPS replicas per rung: the compared runs are single runs, so the one-run uncertainty applies
+  // (0.0006 m2 here: within), not that of the finest rung's mean (0.0004 m2: outside).
+  json s = study(0.0004);
+  auto& b = s["uncertainty"]["between_codes"]["overflow_final"];
+  b["combined_uncertainty_one_run"] = 0.0006;
+  b["mps_replicas"] = 5;
+  Comparison c = overflowOnly(0.025);
+  attachUncertainty(c, s, run("mps", "l0", 0.0025), run("interFoam", "cell", 0.005));
+  ASSERT_TRUE(c.metrics[0].uncertainty.has_value());
+  EXPECT_NEAR(*c.metrics[0].uncertainty, 0.0006 / 0.02, 1e-12);
+  EXPECT_EQ(c.metrics[0].withinUncertainty(), true);
+  EXPECT_NE(c.metrics[0].uncertainty_note.find("5 MPS replicas"), std::string::npos) << c.metrics[0].uncertainty_note;
+}
