@@ -4,8 +4,8 @@
 // interFoam run as the reference and measures every run against it with the comparator's own metrics
 // (compare/metrics: front_x RMS relative difference, overflow volume) and against Martin & Moyce where the
 // scene has that reference. Resumable: a run whose run.json says it completed, made by the same command line from
-// the same scene text, is not run again; neither knows the solver's version, so after changing a solver pass
-// --rerun mps (or interFoam). With --mps-replicas N each MPS rung runs N times, the replicas after the first with
+// the same scene text by the same build of mpsverify, is not run again (--rerun runs a code's runs again,
+// --reuse-other-builds takes another build's). With --mps-replicas N each MPS rung runs N times, the replicas after the first with
 // their particles' start jittered (mps.initial_jitter, another mps.jitter_seed each): the spread of a rung
 // (compare/replica_spread.hpp) joins the GCI in the numerical uncertainty. Writes DIR/cost.csv and DIR/cost.json;
 // reports/render_cost.py turns them into cost.md, the self-contained cost.html and the figures.
@@ -122,9 +122,8 @@ fs::path recordOf(const fs::path& out, const Run& r) { return out / "logs" / (r.
 
 // Done when it completed and was made by this very command line from this very scene text by this very binary (a
 // changed --set, an edited scene file or a rebuilt solver must not be reused: a ladder of runs from two builds
-// mixes their round-off, which moves a splashing run's overflow by percents).
-// The binary's path is not part of what a run is (its hash is): a study measured again from a copy of the same
-// build, or with --reuse-other-builds from a newer one elsewhere, compares the rest of the command line.
+// mixes their round-off, which moves a splashing run's overflow by percents). The binary's path is no part of what a
+// run is (its hash is): a copy of the same build elsewhere finds the runs done.
 bool alreadyDone(const fs::path& out, const Run& r, bool any_build) {
   const json record = readJsonFile(recordOf(out, r));
   if (!runCompleted(r.dir) || !record.is_object()) return false;
@@ -301,7 +300,7 @@ json uncertaintyOf(const json& rows) {
   std::map<std::string, std::map<std::string, Estimate>> results;
   for (const std::string code : {"mps", "interFoam"}) {
     std::map<std::string, std::map<double, std::vector<double>>> values;  // scalar -> h -> replicas' values
-    std::map<double, json> wall_of_size;  // of the first replica that reports one
+    std::map<double, json> wall_of_size;  // replica 0's, or another's where replica 0 reports none
     for (const auto& r : rows)
       if (r["code"] == code && r.contains("scalars")) {
         const double h = r["size"].get<double>();

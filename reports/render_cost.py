@@ -127,6 +127,10 @@ def figure_gci(cost, name, out):
         if g["phi_ext21"] is not None:
             ax.axhline(g["phi_ext21"], color=COLOUR[code], ls="--", lw=1,
                        label="%s extrapolated %.4g (p = %.2f)" % (LABEL[code], g["phi_ext21"], g["order"]))
+            band = g.get("extrapolated_range")
+            if band:
+                ax.axhspan(band["low_2.5"], band["high_97.5"], color=COLOUR[code], alpha=0.12,
+                           label="%s extrapolation, 95 %% range over the replicas" % LABEL[code])
             u = g.get("uncertainty_of_finest_mean") or g["uncertainty21"]
             ax.errorbar([h[0]], [ladder[0]["value"]], yerr=[u], color=COLOUR[code], capsize=5, lw=2,
                         label="%s GCI_fine %.2g %%%s" % (LABEL[code], 100 * g["gci_fine21"],
