@@ -54,6 +54,7 @@ struct CostOptions {
   bool reuse_other_builds = false;
   int mps_replicas = 1;  // runs per MPS rung: the plain one, then N - 1 with a jittered start
   double jitter = 1e-6;  // mps.initial_jitter of those replicas, in l0
+  bool jitter_given = false;
 };
 
 struct Run {
@@ -563,6 +564,8 @@ int runStudy(const CostOptions& o) {
   }
   if (o.foam_levels.empty()) throw SceneError("--foam-levels: at least one interFoam run is needed (the reference)");
   if (!(o.target > 0)) throw SceneError("--target: must be positive");
+  if (o.jitter_given && o.mps_replicas < 2)
+    throw SceneError("--jitter: jitters the replicas after the first, so it needs --mps-replicas 2 or more");
   const fs::path out = o.out;
   const std::vector<Run> runs = planRuns(o, scene, out);  // every rung checked before anything is written
   fs::create_directories(out / "runs");
@@ -640,7 +643,10 @@ const RegisterCommand registration{
       sub.add_option("--front-window", o->front_window,
                      "T0,T1 [s]: time range of the front error instead of the scene's [comparison] front_window")
           ->delimiter(',');
-      return [o] { return runStudy(*o); };
+      return [o, &sub] {
+        o->jitter_given = sub.count("--jitter") > 0;
+        return runStudy(*o);
+      };
     }};
 
 }  // namespace

@@ -183,6 +183,13 @@ TEST(StudyCost, BadLevelStopsBeforeAnyRun) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("L/x"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "runs"));
+  // A jitter without replicas to jitter is refused too.
+  const auto jitter = shell(fmt::format("'{}' study-cost '{}' --out '{}' --jitter 1e-3", MPSV_BINARY,
+                                        sceneFile("dam_break.toml").string(), dir.string()),
+                            fs::path(dir.string() + ".jitter.out"));
+  EXPECT_EQ(jitter.status, 2) << jitter.output;
+  EXPECT_NE(jitter.output.find("--mps-replicas 2 or more"), std::string::npos) << jitter.output;
+  EXPECT_FALSE(fs::exists(dir / "runs"));
 }
 
 // A finished run is reused only for the scene text and the binary it was made with: the same command line on an
