@@ -1,7 +1,6 @@
 #include "mps/run.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -102,7 +101,8 @@ nlohmann::json runRecord(const Simulation& sim, double wall, const std::string& 
       {"neighbour_builds", sim.neighbourBuilds()},
       {"end_time", sim.time()},
       {"wall_seconds", wall},
-      {"threads", omp_get_max_threads()},
+      {"threads", sim.threadLimit()},
+      {"mean_team_threads", sim.meanTeamThreads()},
       {"particle_steps_per_second", wall > 0 ? static_cast<double>(tot.steps) * p.size() / wall : 0.0},
       {"fluid_particle_steps_per_second", wall > 0 ? particle_steps_fluid / wall : 0.0},
       {"lost_particles", {{"water", tot.lost_water}, {"sand", tot.lost_sand}}},

@@ -17,6 +17,13 @@
 namespace mpsv::mps {
 namespace {
 
+// OpenMP's thread limit as the process started (OMP_NUM_THREADS, else the cores): read once, before any
+// simulation has set a smaller team size.
+int openMpThreadLimit() {
+  static const int limit = omp_get_max_threads();
+  return limit;
+}
+
 class Stopwatch {
  public:
   explicit Stopwatch(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
@@ -75,9 +82,14 @@ Simulation::Simulation(const Scene& scene)
   const double domain_height = scene_.domain.max.y - scene_.domain.min.y;
   speed_bound_ = g > 0.0 ? scene_.mps.max_speed_factor * std::sqrt(2.0 * g * domain_height)
                          : std::numeric_limits<double>::infinity();
-  // On a loaded machine a thread that is descheduled stalls every barrier of the step, so let the runtime size
-  // the teams from the load unless the user fixed it (OMP_DYNAMIC=false; docs/results.md).
-  if (std::getenv("OMP_DYNAMIC") == nullptr) omp_set_dynamic(1);
+  // Unless the user chose (OMP_DYNAMIC set), every step's teams leave out the cores other processes keep busy.
+  thread_limit_ = openMpThreadLimit();
+  if (std::getenv("OMP_DYNAMIC") == nullptr) teams_.emplace(thread_limit_);
+}
+
+double Simulation::meanTeamThreads() const {
+  return team_steps_ > 0 ? static_cast<double>(team_thread_steps_) / static_cast<double>(team_steps_)
+                         : static_cast<double>(thread_limit_);
 }
 
 void Simulation::buildNeighbourList(const Particles& p, const KernelSet& k, NeighbourList& out) {
@@ -224,6 +236,9 @@ double stepTowards(double remaining, double allowed) {
 
 StepStats Simulation::step(double dt_limit) {
   StepStats stats;
+  if (teams_) omp_set_num_threads(teams_->update());
+  team_thread_steps_ += teams_ ? teams_->threads() : omp_get_max_threads();
+  ++team_steps_;
   // The pair limit of the time step reads the pairs at x^n.
   if (neighbours_at_start_ || scene_.mps.pair_courant > 0.0) ensureNeighbours();
   const double dt = stepTowards(dt_limit, allowedDt());

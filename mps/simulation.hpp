@@ -2,11 +2,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "mps/effect.hpp"
+#include "util/load_aware_teams.hpp"
 
 namespace mpsv::mps {
 
@@ -82,6 +84,10 @@ class Simulation {
   const Particles& particles() const { return particles_; }
   const std::vector<std::unique_ptr<Effect>>& pipeline() const { return pipeline_; }
   const StageTimes& times() const { return times_; }
+  // The most threads a step may use (OpenMP's limit), and the mean team size of the steps so far: unless OMP_DYNAMIC
+  // is set, each step's teams take only the cores the machine's other processes leave free (util/load_aware_teams.hpp).
+  int threadLimit() const { return thread_limit_; }
+  double meanTeamThreads() const;
   const Totals& totals() const { return totals_; }
   double time() const { return time_; }
   double maxSpeed() const;
@@ -121,6 +127,9 @@ class Simulation {
   Totals totals_;
   double time_ = 0.0;
   double speed_bound_ = 0.0;  // m/s, from mps.max_speed_factor
+  int thread_limit_ = 1;
+  std::optional<LoadAwareTeams> teams_;
+  long team_thread_steps_ = 0, team_steps_ = 0;
 };
 
 }  // namespace mpsv::mps
