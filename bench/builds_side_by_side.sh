@@ -8,16 +8,9 @@
 #   BUILD_x: a build directory (its app/mpsverify is run), e.g. a build of the commit before a change.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n '2,8p' "$0" >&2; exit 2; }
-a=$1/app/mpsverify
-b=$2/app/mpsverify
-out=${3:-out/bench_builds}
-for bin in "$a" "$b"; do [ -x "$bin" ] || { echo "no $bin: build it first" >&2; exit 2; }; done
-repeats=${REPEATS:-3}
-mkdir -p "$out"
-echo "A: $a ($("$a" --version))"
-echo "B: $b ($("$b" --version))"
-echo "load before: $(uptime)"
+default_out=out/bench_builds
+usage_lines=2,8
+source bench/two_builds.sh
 for ((round = 1; round <= repeats; round++)); do
   for threads in 1 2; do
     for build in A B; do

@@ -7,16 +7,9 @@
 # Usage: [REPEATS=3] bench/team_sizing.sh BUILD_A BUILD_B [OUTDIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n '2,7p' "$0" >&2; exit 2; }
-a=$1/app/mpsverify
-b=$2/app/mpsverify
-out=${3:-out/bench_team_sizing}
-for bin in "$a" "$b"; do [ -x "$bin" ] || { echo "no $bin: build it first" >&2; exit 2; }; done
-repeats=${REPEATS:-3}
-mkdir -p "$out"
-echo "A: $a ($("$a" --version))"
-echo "B: $b ($("$b" --version))"
-echo "load before: $(uptime)"
+default_out=out/bench_team_sizing
+usage_lines=2,7
+source bench/two_builds.sh
 busy_pid=
 stop_busy() { [ -z "$busy_pid" ] || kill "$busy_pid" 2> /dev/null || true; busy_pid=; }
 trap stop_busy EXIT
