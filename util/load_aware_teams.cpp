@@ -24,6 +24,10 @@ std::optional<double> machineBusyTicks(std::string_view proc_stat) {
   return field[0] + field[1] + field[2] + field[5] + field[6] + field[7];
 }
 
+double monotonicSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 std::optional<CpuSample> sampleCpu() {
   std::ifstream file("/proc/stat");
   std::string first;
@@ -36,7 +40,7 @@ std::optional<CpuSample> sampleCpu() {
   if (getrusage(RUSAGE_SELF, &usage) != 0) return std::nullopt;
   auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
   CpuSample s;
-  s.wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  s.wall = monotonicSeconds();
   s.machine_busy = *ticks / static_cast<double>(ticks_per_second);
   s.own = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   s.cpus = static_cast<int>(cpus);
@@ -49,16 +53,17 @@ int teamSizeFor(int max_threads, int cpus, double others_busy) {
 }
 
 LoadAwareTeams::LoadAwareTeams(int max_threads, Sampler sampler, double interval_seconds,
-                               double first_interval_seconds)
+                               double first_interval_seconds, Clock clock)
     : max_threads_(std::max(max_threads, 1)),
       sampler_(std::move(sampler)),
+      clock_(std::move(clock)),
       interval_(interval_seconds),
       next_interval_(first_interval_seconds),
       last_(sampler_()),
       threads_(max_threads_) {}
 
 int LoadAwareTeams::update() {
-  if (!last_ || max_threads_ == 1) return threads_;
+  if (!last_ || max_threads_ == 1 || clock_() - last_->wall < next_interval_) return threads_;
   const std::optional<CpuSample> now = sampler_();
   if (!now) return threads_;
   const double wall = now->wall - last_->wall;

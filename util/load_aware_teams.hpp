@@ -30,13 +30,18 @@ std::optional<CpuSample> sampleCpu();
 // once three quarters of it are, at least one and at most max_threads.
 int teamSizeFor(int max_threads, int cpus, double others_busy);
 
+// Seconds on a monotonic clock.
+double monotonicSeconds();
+
 class LoadAwareTeams {
  public:
   using Sampler = std::function<std::optional<CpuSample>()>;
+  using Clock = std::function<double()>;
   // max_threads: the most the run may use (OpenMP's limit). The load is first read after first_interval_seconds
-  // (short: on a busy machine every step at too many threads stalls), then every interval_seconds.
+  // (short: on a busy machine every step at too many threads stalls), then every interval_seconds; between readings
+  // update() only reads the clock.
   explicit LoadAwareTeams(int max_threads, Sampler sampler = sampleCpu, double interval_seconds = 1.0,
-                          double first_interval_seconds = 0.1);
+                          double first_interval_seconds = 0.1, Clock clock = monotonicSeconds);
   // The team size for the next piece of work: max_threads until a first interval has passed, or where the machine
   // cannot be sampled.
   int update();
@@ -45,6 +50,7 @@ class LoadAwareTeams {
  private:
   int max_threads_;
   Sampler sampler_;
+  Clock clock_;
   double interval_;
   double next_interval_;
   std::optional<CpuSample> last_;

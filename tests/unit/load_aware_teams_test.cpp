@@ -37,8 +37,9 @@ TEST(LoadAwareTeams, OwnThreadsDoNotCountAsLoadAndABusyNeighbourHalvesTheTeam) {
       {4.0, 7.0, 5.28, 2},  // the other process has stopped: 2 threads again
   };
   std::size_t next = 0;
+  auto sample = [&] { return samples[std::min(next, samples.size() - 1)]; };
   LoadAwareTeams teams(
-      2, [&]() -> std::optional<CpuSample> { return samples[std::min(next, samples.size() - 1)]; }, 1.0, 1.0);
+      2, [&]() -> std::optional<CpuSample> { return sample(); }, 1.0, 1.0, [&] { return sample().wall; });
   EXPECT_EQ(teams.update(), 2);  // before a first interval
   const std::vector<int> expected = {2, 1, 1, 2};
   for (int want : expected) {
@@ -51,13 +52,23 @@ TEST(LoadAwareTeams, WithoutSamplesOrBeforeAnIntervalTheLimitHolds) {
   LoadAwareTeams blind(2, []() -> std::optional<CpuSample> { return std::nullopt; });
   EXPECT_EQ(blind.update(), 2);
   double wall = 0.0;
-  LoadAwareTeams soon(2, [&]() -> std::optional<CpuSample> { return CpuSample{wall, 10.0 * wall, 0.0, 2}; });
-  wall = 0.05;  // fully loaded by others, but half the first interval only
+  int samples = 0;
+  LoadAwareTeams soon(
+      2,
+      [&]() -> std::optional<CpuSample> {
+        ++samples;
+        return CpuSample{wall, 10.0 * wall, 0.0, 2};
+      },
+      1.0, 0.1, [&] { return wall; });
+  wall = 0.05;  // fully loaded by others, but half the first interval only: the load is not even read
   EXPECT_EQ(soon.update(), 2);
-  wall = 0.1;  // the first interval, a tenth of a second
+  EXPECT_EQ(samples, 1);  // the reading at construction
+  wall = 0.1;             // the first interval, a tenth of a second
   EXPECT_EQ(soon.update(), 1);
-  wall = 0.2;  // later ones take a second: the team stays as it is until then
+  EXPECT_EQ(samples, 2);
+  wall = 0.2;  // later ones take a second: until then only the clock is read
   EXPECT_EQ(soon.update(), 1);
+  EXPECT_EQ(samples, 2);
 }
 
 TEST(LoadAwareTeams, ThisMachineCanBeSampled) {
