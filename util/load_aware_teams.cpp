@@ -52,8 +52,8 @@ int teamSizeFor(int max_threads, int cpus, double others_busy) {
   return std::clamp(free_cores, 1, std::max(max_threads, 1));
 }
 
-LoadAwareTeams::LoadAwareTeams(int max_threads, Sampler sampler, double interval_seconds,
-                               double first_interval_seconds, Clock clock)
+LoadAwareTeams::LoadAwareTeams(int max_threads, Sampler sampler, double interval_seconds, double first_interval_seconds,
+                               Clock clock)
     : max_threads_(std::max(max_threads, 1)),
       sampler_(std::move(sampler)),
       clock_(std::move(clock)),

@@ -33,9 +33,10 @@ class SurfaceByAsymmetry final : public Effect {
   SurfaceByAsymmetry(const Scene& scene, const SettingValues& v)
       : beta_(v.number("beta")), definite_(v.number("definite")), alpha_(v.number("alpha")) {
     if (definite_ > beta_)
-      throw SceneError(fmt::format("{}: key 'mps.surface_asymmetry.definite': {} is above beta = {}; expected at most "
-                                   "beta",
-                                   scene.file.string(), definite_, beta_));
+      throw SceneError(
+          fmt::format("{}: key 'mps.surface_asymmetry.definite': {} is above beta = {} (expected "
+                      "definite <= beta)",
+                      scene.file.string(), definite_, beta_));
   }
   static std::vector<SettingSpec> declaredSettings() {
     return {SettingSpec::number("beta", "a particle with n < beta n0 may be on the surface")

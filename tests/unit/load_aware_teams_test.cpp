@@ -18,7 +18,7 @@ TEST(LoadAwareTeams, BusyTimeIsEveryFieldButIdleAndIowait) {
 
 TEST(LoadAwareTeams, TheTeamTakesTheCoresOtherProcessesLeave) {
   EXPECT_EQ(mpsv::teamSizeFor(2, 2, 0.0), 2);
-  EXPECT_EQ(mpsv::teamSizeFor(2, 2, 0.2), 2);   // a core three-quarters free counts
+  EXPECT_EQ(mpsv::teamSizeFor(2, 2, 0.2), 2);  // a core three-quarters free counts
   EXPECT_EQ(mpsv::teamSizeFor(2, 2, 0.4), 1);
   EXPECT_EQ(mpsv::teamSizeFor(2, 2, 1.0), 1);
   EXPECT_EQ(mpsv::teamSizeFor(2, 2, 3.0), 1);   // never fewer than one
@@ -29,6 +29,7 @@ TEST(LoadAwareTeams, TheTeamTakesTheCoresOtherProcessesLeave) {
 TEST(LoadAwareTeams, OwnThreadsDoNotCountAsLoadAndABusyNeighbourHalvesTheTeam) {
   // Scripted samples of a two-core machine, one a second: this run alone on both cores, then another process
   // busy on one core beside this run's single thread, then alone again.
+  // clang-format off
   std::vector<CpuSample> samples = {
       {0.0, 0.0, 0.0, 2},
       {1.0, 2.0, 1.98, 2},  // the machine's busy time is this run's own: 2 threads
@@ -36,6 +37,7 @@ TEST(LoadAwareTeams, OwnThreadsDoNotCountAsLoadAndABusyNeighbourHalvesTheTeam) {
       {3.0, 6.0, 4.3, 2},   // still busy beside this run's one thread
       {4.0, 7.0, 5.28, 2},  // the other process has stopped: 2 threads again
   };
+  // clang-format on
   std::size_t next = 0;
   auto sample = [&] { return samples[std::min(next, samples.size() - 1)]; };
   LoadAwareTeams teams(
