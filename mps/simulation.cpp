@@ -236,8 +236,9 @@ double stepTowards(double remaining, double allowed) {
 
 StepStats Simulation::step(double dt_limit) {
   StepStats stats;
-  if (teams_) omp_set_num_threads(teams_->update());
-  team_thread_steps_ += teams_ ? teams_->threads() : omp_get_max_threads();
+  const int team = teams_ ? teams_->update() : omp_get_max_threads();
+  if (teams_) omp_set_num_threads(team);
+  team_thread_steps_ += team;
   ++team_steps_;
   // The pair limit of the time step reads the pairs at x^n.
   if (neighbours_at_start_ || scene_.mps.pair_courant > 0.0) ensureNeighbours();
