@@ -29,7 +29,8 @@ schemes=(
 # each, `mpsverify mps` at l0 and `mpsverify compare` against the reference into OUT/<name>, then
 # `report_row DIR NAME BASE` prints its row (BASE: the standard scheme's wall time, empty for the standard itself).
 # The caller sets bin, scene, out, threads, l0, cell and the arrays foam_args, mps_args and compare_args, and
-# defines report_row.
+# defines report_row. ONLY, when set, names the variants to run (space-separated; the first run gives the base of the
+# wall-time ratios, so name the standard first).
 run_scheme_variants() {
   mkdir -p "$out"
   if [ ! -f "$out/foam/run.json" ]; then
@@ -39,6 +40,7 @@ run_scheme_variants() {
   local base="" entry name sets dir s
   for entry in "${schemes[@]}"; do
     name=${entry%%|*}
+    if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $name "* ]]; then continue; fi
     sets=""
     for s in $standard ${entry#*|}; do sets="$sets --set $s"; done
     dir="$out/$(echo "$name" | tr '+/' '__')"

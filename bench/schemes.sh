@@ -4,7 +4,7 @@
 # against Martin & Moyce, and the front_x difference to one interFoam run (RMS and max relative, T in [0, 3]).
 # A scheme that diverges is reported as such with the solver's diagnosis.
 # Usage: bench/schemes.sh [OUTDIR] [THREADS] [L0] [FOAM_CELL]   (build first: scripts/setup.sh)
-#   defaults: out/bench_schemes, nproc, L/40 = 0.00365 m, 40 cells per L
+#   defaults: out/bench_schemes, nproc, L/40 = 0.00365 m, 40 cells per L; ONLY="standard NAME ..." runs those variants
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/bench_schemes}

@@ -5,7 +5,7 @@
 # window, the raw signal's noise (RMS of raw minus filtered), the filtered peak, the first impact's |dT|, the RMS
 # against interFoam, and the wall time (with its ratio to the standard scheme's).
 # Usage: bench/schemes_impact.sh [OUTDIR] [THREADS] [L0] [FOAM_CELL]   (build first: scripts/setup.sh)
-#   defaults: out/bench_schemes_impact, nproc, H/40 = 0.015 m, 30 mm cells
+#   defaults: out/bench_schemes_impact, nproc, H/40 = 0.015 m, 30 mm cells; ONLY="standard NAME ..." runs those variants
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/bench_schemes_impact}
