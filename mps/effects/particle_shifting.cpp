@@ -4,9 +4,11 @@
 // diffusion coefficient D = A l0 |u_i| dt of Skillen et al. 2013, Comput. Methods Appl. Mech. Eng. 265, 163-173):
 //   dr_i = -D grad C_i,  grad C_i = (1/n0) sum_j w'(r_ij) (r_i - r_j) / r_ij,  w' = -re / r^2,  r_ij < re_n,
 // at the positions after the projection (pairs from the neighbour list, wall and dummy particles included).
-// Particles at or next to the free surface (a surface particle or one with a surface neighbour) are not shifted:
-// C falls there because the fluid ends, not because it is disordered. Lind et al. shift them along the surface
-// instead; that diverged at the foot of the advancing front on the impact scene (docs/results.md).
+// Particles at or next to the free surface (a surface particle or one with n* < thin n0, or one with such a fluid
+// neighbour) are not shifted: C falls there because the fluid ends, not because it is disordered. The number-density
+// test holds whatever the surface criterion: under one that keeps thinned particles in the pressure solve, shifting
+// them outward expands the fluid, which clipped pressures cannot pull back (docs/results.md). Lind et al. shift
+// them along the surface instead; that diverged at the foot of the advancing front on the impact scene.
 // Each shift is capped at max_shift l0, and a shift that would cross a wall line is dropped. The velocity follows
 // the particle to first order, u_i += (dr_i . grad) u_i, with the MPS gradient of u (fixed particles at rest).
 #include <fmt/format.h>
@@ -26,6 +28,7 @@ class ParticleShifting final : public Effect {
       : coefficient_(v.number("coefficient")),
         max_shift_(v.number("max_shift") * scene.mps.l0),
         correct_velocity_(v.flag("correct_velocity")),
+        thin_(v.number("thin")),
         l0_(scene.mps.l0) {}
   static std::vector<SettingSpec> declaredSettings() {
     return {SettingSpec::number("coefficient", "A of the diffusion coefficient D = A l0 |u| dt")
@@ -37,21 +40,26 @@ class ParticleShifting final : public Effect {
                 .above(0.0)
                 .byDefault(0.2),
             SettingSpec::flag("correct_velocity", "carry the velocity with the shift to first order (Taylor)")
-                .byDefault(true)};
+                .byDefault(true),
+            SettingSpec::number("thin",
+                                "a particle with n* < thin n0, or next to one, is not shifted, as a surface particle")
+                .range(0.0, 1.0)
+                .below(1.0)
+                .byDefault(0.97)};
   }
   Stage stage() const override { return Stage::Regularisation; }
   std::vector<Stage> requiredStages() const override { return {Stage::Surface}; }
 
   void apply(StepContext& ctx) override {
     Particles& p = ctx.particles;
-    const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0;
+    const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0, thin = thin_ * n0;
     const auto n = static_cast<long>(p.size());
     const auto first = static_cast<long>(p.firstFluid());
     for (auto* v : {&shift_x_, &shift_y_, &dvx_, &dvy_}) v->assign(p.size(), 0.0);
-    // Every shift from the positions before any is applied, so the result does not depend on the thread count.
+      // Every shift from the positions before any is applied, so the result does not depend on the thread count.
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = first; i < n; ++i) {
-      if (p.kind[i] != Kind::Fluid || p.surface[i]) continue;
+      if (p.kind[i] != Kind::Fluid || p.surface[i] || p.n[i] < thin) continue;
       const double d = coefficient_ * l0_ * std::hypot(p.vx[i], p.vy[i]) * ctx.dt;
       if (d == 0.0) continue;
       double gx = 0.0, gy = 0.0;
@@ -61,7 +69,7 @@ class ParticleShifting final : public Effect {
         const double dx = p.x[nb.j] - p.x[i], dy = p.y[nb.j] - p.y[i];
         const double r2 = dx * dx + dy * dy;
         if (r2 >= re * re || r2 <= 0.0) continue;
-        if (p.kind[nb.j] == Kind::Fluid && p.surface[nb.j]) {
+        if (p.kind[nb.j] == Kind::Fluid && (p.surface[nb.j] || p.n[nb.j] < thin)) {
           near_surface = true;
           break;
         }
@@ -104,17 +112,20 @@ class ParticleShifting final : public Effect {
   std::string describe() const override {
     return fmt::format(
         "particle shifting dr = -D grad(n/n0), D = {} l0 |u| dt (Lind et al. 2012, Skillen et al. 2013), none at or "
-        "next to the surface, at most {} l0 a step{}",
-        coefficient_, max_shift_ / l0_, correct_velocity_ ? ", velocity carried to first order" : "");
+        "next to the surface or n* < {} n0, at most {} l0 a step{}",
+        coefficient_, thin_, max_shift_ / l0_, correct_velocity_ ? ", velocity carried to first order" : "");
   }
   nlohmann::json settings() const override {
-    return {{"coefficient", coefficient_}, {"max_shift", max_shift_ / l0_}, {"correct_velocity", correct_velocity_}};
+    return {{"coefficient", coefficient_},
+            {"max_shift", max_shift_ / l0_},
+            {"correct_velocity", correct_velocity_},
+            {"thin", thin_}};
   }
 
  private:
   double coefficient_, max_shift_;
   bool correct_velocity_;
-  double l0_;
+  double thin_, l0_;
   std::vector<double> shift_x_, shift_y_, dvx_, dvy_;  // per particle, applied after every one is known
 };
 

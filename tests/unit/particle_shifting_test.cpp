@@ -1,14 +1,16 @@
 // Particle shifting (mps/effects/particle_shifting.cpp): nothing moves on a regular lattice or at rest, a
 // particle pushed off its site is moved back towards it by D |grad C|, a particle at or next to the surface stays,
-// and a uniform flow keeps its velocity.
+// so does a thinned one whatever the surface flags say, and a uniform flow keeps its velocity.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "mps/effect.hpp"
 #include "mps/geometry.hpp"
 #include "mps/kernel.hpp"
 #include "mps/neighbours.hpp"
+#include "mps/operators.hpp"
 #include "scene/scene.hpp"
 #include "test_lattice.hpp"
 #include "unit_scene.hpp"
@@ -19,23 +21,29 @@ using namespace mpsv::mps;
 namespace {
 constexpr double kL0 = 0.005;
 constexpr int kHalf = 6;
+// Shifting guarded by the surface flags alone, not by the number density.
+const std::string kFlagsOnly = "[mps.particle_shifting]\nthin = 0.0";
 
-// Applies one shifting step with every particle moving at (u, 0) and the outermost ring on the surface.
+// Applies one shifting step with every particle moving at (u, 0) and the outermost ring on the surface (none with
+// ring = false), the number density from the positions; `settings` are TOML lines of the scene.
 struct Shifted {
-  Scene scene = test::unitScene("shifting", R"("pressure", "surface_pnd", "particle_shifting")");
+  Scene scene;
   KernelSet kernel = KernelSet::make(kL0, 2.1, 3.1);
   WallGeometry walls{scene.walls};
   Particles p;
   std::vector<double> x0, y0;
-  explicit Shifted(Particles lattice, double u, double dt) : p(std::move(lattice)) {
+  explicit Shifted(Particles lattice, double u, double dt, bool ring = true, const std::string& settings = "")
+      : scene(test::unitScene("shifting", R"("pressure", "surface_pnd", "particle_shifting")", settings)),
+        p(std::move(lattice)) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       p.vx[i] = u;
-      p.surface[i] = std::max(std::abs(p.x[i]), std::abs(p.y[i])) > (kHalf - 0.5) * kL0;
+      p.surface[i] = ring && std::max(std::abs(p.x[i]), std::abs(p.y[i])) > (kHalf - 0.5) * kL0;
     }
     x0 = p.x;
     y0 = p.y;
     NeighbourList nl;
     buildNeighbours(p, kernel.re_lap, nl);
+    numberDensity(p, nl, kernel.re_n, p.n);
     std::vector<double> ax(p.size()), ay(p.size());
     StepStats stats;
     StepContext ctx{scene, kernel, walls, p, nl, ax, ay, dt, 0.0, stats};
@@ -83,8 +91,8 @@ TEST(ParticleShifting, MovesADisplacedParticleBackBy_D_TimesTheConcentrationGrad
 
 TEST(ParticleShifting, NeverMovesAParticleAtOrNextToTheSurface) {
   // Jittered particles, the outer ring on the surface: a particle within re_n of a surface particle stays, the
-  // disordered interior moves.
-  const Shifted s(test::lattice(kHalf, kL0, 0.08), 2.0, 1e-3);
+  // disordered interior moves (thin = 0: the surface flags alone, as the jitter thins some interior particles).
+  const Shifted s(test::lattice(kHalf, kL0, 0.08), 2.0, 1e-3, true, kFlagsOnly);
   int near = 0, moved_inside = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) {
     bool next_to_surface = s.p.surface[i] != 0;
@@ -102,8 +110,24 @@ TEST(ParticleShifting, NeverMovesAParticleAtOrNextToTheSurface) {
   EXPECT_GT(moved_inside, 10);
 }
 
+TEST(ParticleShifting, NeverMovesAThinnedParticleWhateverTheSurfaceFlags) {
+  // A disordered block spread to 1.1 l0 (n about 0.8 n0) with no particle flagged, as a criterion by the neighbours'
+  // arrangement leaves a rarefied interior: shifting it would spread it further. With thin = 0 it moves.
+  const Particles spread = test::lattice(kHalf, 1.1 * kL0, 0.08);
+  const Shifted kept(spread, 2.0, 1e-3, false);
+  const Shifted unguarded(spread, 2.0, 1e-3, false, kFlagsOnly);
+  int moved = 0;
+  for (std::size_t i = 0; i < spread.size(); ++i) {
+    ASSERT_LT(kept.p.n[i], 0.97 * kept.kernel.n0) << i;
+    EXPECT_EQ(kept.shiftX(i), 0.0) << i;
+    EXPECT_EQ(kept.shiftY(i), 0.0) << i;
+    moved += unguarded.shiftX(i) != 0.0 || unguarded.shiftY(i) != 0.0;
+  }
+  EXPECT_GT(moved, 100);
+}
+
 TEST(ParticleShifting, AUniformFlowKeepsItsVelocityAndShiftsAreCapped) {
-  const Shifted s(test::lattice(kHalf, kL0, 0.1), 3.0, 5e-3);
+  const Shifted s(test::lattice(kHalf, kL0, 0.1), 3.0, 5e-3, true, kFlagsOnly);
   const double cap = 0.2 * kL0;
   int capped = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) {
