@@ -55,8 +55,8 @@ class ParticleShifting final : public Effect {
     const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0, thin = thin_ * n0;
     const auto n = static_cast<long>(p.size());
     const auto first = static_cast<long>(p.firstFluid());
+    // Every shift from the positions before any is applied, so the result does not depend on the thread count.
     for (auto* v : {&shift_x_, &shift_y_, &dvx_, &dvy_}) v->assign(p.size(), 0.0);
-      // Every shift from the positions before any is applied, so the result does not depend on the thread count.
 #pragma omp parallel for schedule(dynamic, kParticleChunk)
     for (long i = first; i < n; ++i) {
       if (p.kind[i] != Kind::Fluid || p.surface[i] || p.n[i] < thin) continue;
