@@ -22,9 +22,11 @@ namespace {
 
 constexpr double kL0 = 0.002, kNu = 1e-4, kU = 1e-3, kEnd = 1.0;
 constexpr double kLength = 0.2, kDepth = 0.08;  // 100 x 40 particles; the diffusion length 2 sqrt(nu t) is 10 l0
+constexpr double kOverhang = 0.02;              // the floor reaches past both ends of the layer, beyond the kernel
 
 Scene slidingLayer(const std::string& wall_velocity) {
-  return parseScene(fmt::format(R"([scene]
+  return parseScene(
+      fmt::format(R"([scene]
 name = "sliding_layer"
 effects = ["viscosity"]
 [mps.viscosity]
@@ -36,10 +38,10 @@ density = 1000.0
 viscosity = {nu}
 [domain]
 min = [-0.1, -0.1]
-max = [0.3, 0.2]
+max = [{domain_end}, 0.2]
 [[walls]]
 name = "floor"
-points = [[-0.02, 0.0], [0.22, 0.0]]
+points = [[-{overhang}, 0.0], [{floor_end}, 0.0]]
 [column]
 x = 0.0
 y = 0.0
@@ -55,11 +57,12 @@ cell = {l0}
 end = {end}
 output = 0.1
 [probes]
-bed = [[0.0, 0.0], [0.2, 0.0]]
+bed = [[0.0, 0.0], [{length}, 0.0]]
 )",
-                                fmt::arg("nu", kNu), fmt::arg("length", kLength), fmt::arg("depth", kDepth),
-                                fmt::arg("l0", kL0), fmt::arg("end", kEnd), fmt::arg("wall", wall_velocity)),
-                    "sliding_layer_test.toml");
+                  fmt::arg("nu", kNu), fmt::arg("length", kLength), fmt::arg("depth", kDepth), fmt::arg("l0", kL0),
+                  fmt::arg("end", kEnd), fmt::arg("wall", wall_velocity), fmt::arg("overhang", kOverhang),
+                  fmt::arg("floor_end", kLength + kOverhang), fmt::arg("domain_end", kLength + 0.1)),
+      "sliding_layer_test.toml");
 }
 
 struct Profile {
