@@ -410,13 +410,30 @@ MeshPlan planMesh(const Scene& s) {
   return plan;
 }
 
+namespace {
+
+// The walls' velocity condition. A Navier slip length b is partialSlip: the face value is (1 - f) times the
+// tangential velocity of the cell beside it, at h/2 from the face, so u_w = b du/dn needs f = h / (h + 2b).
+std::string wallVelocityEntry(const Scene& s, const Grid& g) {
+  if (s.wall_slip_length <= 0.0) return "        type            noSlip;";
+  const double h = 0.5 * (g.dx + g.dy);  // dx and dy differ by the fit of the box only
+  return fmt::format(
+      "        // Navier slip length {} m on cells of {} m\n"
+      "        type            partialSlip;\n"
+      "        valueFraction   uniform {};\n"
+      "        value           uniform (0 0 0);",
+      num(s.wall_slip_length), num(h), num(h / (h + 2.0 * s.wall_slip_length)));
+}
+
+}  // namespace
+
 MeshPlan writeCase(const Scene& s, const fs::path& dir, const CaseOptions& options) {
   const MeshPlan plan = planMesh(s);
   const Grid& g = plan.grid;
   using templates::fill;
 
   // 0/: uniform fields; setFields writes the initial water into alpha.water.
-  writeDict(dir, "0", "U", "volVectorField", templates::kU);
+  writeDict(dir, "0", "U", "volVectorField", fill(templates::kU, {{"WALL_U", wallVelocityEntry(s, g)}}));
   writeDict(dir, "0", "p_rgh", "volScalarField", templates::kPRgh);
   writeDict(dir, "0", "alpha.water", "volScalarField", templates::kAlpha);
 

@@ -1,5 +1,6 @@
 // interFoam case templates (see templates.hpp). Boundary conditions and schemes follow OpenFOAM's
-// multiphase/interFoam/laminar/damBreak tutorial: walls noSlip / fixedFluxPressure / alpha zeroGradient,
+// multiphase/interFoam/laminar/damBreak tutorial: walls noSlip (partialSlip for a Navier slip length) /
+// fixedFluxPressure / alpha zeroGradient,
 // the open top totalPressure / pressureInletOutletVelocity / inletOutlet.
 #include "foam_cases/templates.hpp"
 
@@ -55,7 +56,7 @@ boundaryField
 {
     walls
     {
-        type            noSlip;
+@WALL_U@
     }
     atmosphere
     {

@@ -14,7 +14,7 @@ std::string header(const std::string& cls, const std::string& object, const std:
 // Replaces every @KEY@ by its value; a placeholder without a value is an error (std::logic_error).
 std::string fill(const std::string& text, const std::map<std::string, std::string>& values);
 
-extern const char* const kU;                     // 0/U
+extern const char* const kU;                     // 0/U: @WALL_U@, the walls' entry (noSlip or partialSlip)
 extern const char* const kPRgh;                  // 0/p_rgh
 extern const char* const kAlpha;                 // 0/alpha.water
 extern const char* const kG;                     // constant/g: @GX@ @GY@

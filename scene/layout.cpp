@@ -18,7 +18,16 @@ std::vector<TableDeclaration> makeLayout() {
        {S::text("name", "the scene's name, a string"),
         S::text("description", "a one-line description, a string").byDefault(std::string()),
         S::textList("effects", "a list of effect names, e.g. [\"gravity\", \"viscosity\", \"pressure\"]")}},
-      {"physics", parser, "body force", {S::point("gravity", "[gx, gy] in m/s2", "m/s2")}},
+      {"physics",
+       parser,
+       "body force and the walls' friction (both codes)",
+       {S::point("gravity", "[gx, gy] in m/s2", "m/s2"),
+        S::number("wall_slip_length",
+                  "a Navier slip length b of every wall, u_t = b du_t/dn (0: no slip; MPS needs "
+                  "mps.viscosity.wall_velocity = \"mirrored\" for b > 0)",
+                  "m")
+            .range(0.0, 1.0)
+            .byDefault(0.0)}},
       {"materials.water",
        parser,
        "the fluid (both codes)",

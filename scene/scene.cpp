@@ -609,7 +609,9 @@ Scene parseScene(const std::string& toml_text, const std::filesystem::path& file
   readSceneTable(root, s);
   {
     auto r = root.table("physics");
-    s.gravity = r.read(layout("physics")).point("gravity");
+    const SettingValues v = r.read(layout("physics"));
+    s.gravity = v.point("gravity");
+    s.wall_slip_length = v.number("wall_slip_length");
     r.finish();
   }
   {

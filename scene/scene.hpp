@@ -153,6 +153,9 @@ struct Scene {
   std::string description;
   std::vector<std::string> effects;  // the effects the scene calls for, by registered name
   Vec2 gravity;
+  // Navier slip length of every wall [m]: the tangential velocity at the wall is b times its normal derivative.
+  // 0 is no slip. A moving contact line has no resolution-independent solution under no slip (Huh & Scriven 1971).
+  double wall_slip_length = 0.0;
   Material water;
   Material sand;
   std::vector<Wall> walls;

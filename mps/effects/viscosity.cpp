@@ -1,4 +1,4 @@
-// Viscosity: a += nu <lap u>, the MPS Laplacian model at x^n, with no-slip walls. The wall particles lie half a
+// Viscosity: a += nu <lap u>, the MPS Laplacian model at x^n, with no-slip (or Navier slip) walls. The wall particles lie half a
 // spacing and more behind the wall line, the fluid half a spacing and more in front of it. With u = 0 at every wall
 // particle ("at_rest") the velocity seen through the wall flattens to zero instead of changing sign, and the no-slip
 // plane of the discrete operator lies behind the wall line (tests/scene/wall_friction_test.cpp).
@@ -6,6 +6,8 @@
 // velocity -(d_w / d_i) u_i, the linear continuation of a profile that vanishes on the wall line (Morris, Fox & Zhu
 // 1997, J. Comput. Phys. 136, 214-226, without their cap on the ratio); d_i is taken as at least half a spacing,
 // the first row's distance, so that a particle pressed against the wall is not braked without bound.
+// With a Navier slip length b (physics.wall_slip_length) the profile is continued to vanish at b behind the wall
+// line instead: u_w = ((b - d_w) / (d_i + b)) u_i, so that u = b du/dn on the wall line.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,7 +24,16 @@ namespace {
 class Viscosity final : public Effect {
  public:
   Viscosity(const Scene& scene, const SettingValues& v)
-      : nu_(scene.water.viscosity), l0_(scene.mps.l0), mirrored_(v.text("wall_velocity") == "mirrored") {}
+      : nu_(scene.water.viscosity),
+        l0_(scene.mps.l0),
+        slip_(scene.wall_slip_length),
+        mirrored_(v.text("wall_velocity") == "mirrored") {
+    if (slip_ > 0.0 && !mirrored_)
+      throw SceneError(fmt::format(
+          "{}: key 'physics.wall_slip_length': {} m needs mps.viscosity.wall_velocity = \"mirrored\" (wall "
+          "particles at rest set no slip length of their own choosing; expected 0 or wall_velocity = \"mirrored\")",
+          scene.file.string(), slip_));
+  }
   static std::vector<SettingSpec> declaredSettings() {
     return {SettingSpec::text("wall_velocity",
                               "the velocity the wall particles carry in the viscous term: at_rest (u = 0) or mirrored "
@@ -57,7 +68,7 @@ class Viscosity final : public Effect {
     const double re = k.re_lap, c = 2.0 * kDim / (k.lambda * k.n0_lap), closest = 0.5 * l0_;
 #pragma omp parallel for schedule(static)
     for (long i = first; i < n; ++i) {
-      // Over the wall particles, sum (u_w - u_i) w = -u_i sum (1 + d_w / d_i) w.
+      // Over the wall particles, sum (u_w - u_i) w = -u_i sum ((d_i + d_w) / (d_i + b)) w.
       double su = 0.0, sv = 0.0, wall_w = 0.0, wall_wd = 0.0;
       for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
         if (nb.r >= re) continue;
@@ -72,7 +83,8 @@ class Viscosity final : public Effect {
       }
       if (wall_w > 0.0) {
         const double d_i = std::max(closest, ctx.walls.signedDistance({p.x[i], p.y[i]}));
-        const double brake = wall_w + wall_wd / d_i;
+        // b = 0 keeps the no-slip arithmetic of the runs recorded with it, to the last bit.
+        const double brake = slip_ > 0.0 ? (wall_w * d_i + wall_wd) / (d_i + slip_) : wall_w + wall_wd / d_i;
         su -= brake * p.vx[i];
         sv -= brake * p.vy[i];
       }
@@ -81,16 +93,18 @@ class Viscosity final : public Effect {
     }
   }
   std::string describe() const override {
+    if (slip_ > 0.0)
+      return fmt::format("a += nu <lap u>, nu = {} m2/s, Navier slip walls, slip length {} m", nu_, slip_);
     return fmt::format("a += nu <lap u>, nu = {} m2/s, no-slip walls ({})", nu_,
                        mirrored_ ? "wall particles carry the fluid velocity mirrored through the wall line"
                                  : "u = 0 at wall and dummy particles");
   }
   nlohmann::json settings() const override {
-    return {{"viscosity", nu_}, {"wall_velocity", mirrored_ ? "mirrored" : "at_rest"}};
+    return {{"viscosity", nu_}, {"wall_velocity", mirrored_ ? "mirrored" : "at_rest"}, {"wall_slip_length", slip_}};
   }
 
  private:
-  double nu_, l0_;
+  double nu_, l0_, slip_;
   bool mirrored_;
   std::vector<double> wall_depth_;  // of each wall and dummy particle behind the wall line
 };

@@ -155,6 +155,24 @@ TEST(FoamGenerator, InterIsoFoamCaseCountsIsoAdvectorsFlux) {
   EXPECT_EQ(solution.find("nLimiterIter"), std::string::npos) << solution;
 }
 
+// A Navier slip length b becomes partialSlip with valueFraction h / (h + 2b): the face value (1 - f) u_c of the cell
+// at h/2 equals b times the one-sided gradient (u_c - u_w) / (h/2). No slip length: noSlip.
+TEST(FoamGenerator, WallSlipLengthBecomesPartialSlip) {
+  const fs::path dir = foamtest::outputDir("generator_slip");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  foam::writeCase(scene("runup.toml", {{"foam.cell", "0.01"}}), dir);
+  std::string u = slurp(dir / "0/U");
+  EXPECT_NE(u.find("type            noSlip;"), std::string::npos) << u;
+  EXPECT_EQ(u.find("partialSlip"), std::string::npos) << u;
+
+  foam::writeCase(scene("runup.toml", {{"foam.cell", "0.01"}, {"physics.wall_slip_length", "0.0025"}}), dir);
+  u = slurp(dir / "0/U");
+  EXPECT_NE(u.find("type            partialSlip;"), std::string::npos) << u;
+  EXPECT_NE(u.find("valueFraction   uniform 0.666666"), std::string::npos) << u;  // 0.01 / (0.01 + 0.005)
+  EXPECT_EQ(u.find("noSlip"), std::string::npos) << u;
+}
+
 TEST(FoamGenerator, PoolsBecomeSetFieldsBoxes) {
   const auto s = scene("still_water_slope.toml");
   const fs::path dir = foamtest::outputDir("generator_pools");
