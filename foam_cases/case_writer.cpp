@@ -410,19 +410,23 @@ MeshPlan planMesh(const Scene& s) {
   return plan;
 }
 
+double wallSlipValueFraction(const Scene& s, const Grid& g) {
+  if (s.wall_slip_length <= 0.0) return 0.0;
+  const double h = 0.5 * (g.dx + g.dy);  // dx and dy differ by the fit of the box only
+  return h / (h + 2.0 * s.wall_slip_length);
+}
+
 namespace {
 
-// The walls' velocity condition. A Navier slip length b is partialSlip: the face value is (1 - f) times the
-// tangential velocity of the cell beside it, at h/2 from the face, so u_w = b du/dn needs f = h / (h + 2b).
+// The walls' velocity condition: noSlip, or partialSlip for a Navier slip length.
 std::string wallVelocityEntry(const Scene& s, const Grid& g) {
   if (s.wall_slip_length <= 0.0) return "        type            noSlip;";
-  const double h = 0.5 * (g.dx + g.dy);  // dx and dy differ by the fit of the box only
   return fmt::format(
-      "        // Navier slip length {} m on cells of {} m\n"
+      "        // Navier slip length {} m\n"
       "        type            partialSlip;\n"
       "        valueFraction   uniform {};\n"
       "        value           uniform (0 0 0);",
-      num(s.wall_slip_length), num(h), num(h / (h + 2.0 * s.wall_slip_length)));
+      num(s.wall_slip_length), num(wallSlipValueFraction(s, g)));
 }
 
 }  // namespace

@@ -214,7 +214,7 @@ void checkOpenFoam(int processes, bool needs_subset, bool needs_zones, const std
   }
   std::vector<std::string> exes = {"blockMesh", "setFields", solver};
   if (needs_subset || needs_zones) exes.push_back("topoSet");
-  if (needs_subset) exes.push_back("subsetMesh");
+  if (needs_subset) exes.insert(exes.end(), {"subsetMesh", "foamDictionary"});
   if (processes > 1) exes.insert(exes.end(), {"decomposePar", "reconstructPar", "mpirun"});
   for (const auto& e : exes)
     if (onPath(e).empty())
@@ -233,6 +233,13 @@ std::vector<Stage> preStages(const Scene& scene, const MeshPlan& plan, int np) {
   if (plan.needsSubset()) {
     pre.push_back({"topoSet (staircase cells)", {"topoSet", "-dict", "system/topoSetDict.solid"}, "log.topoSet.solid"});
     pre.push_back({"subsetMesh", {"subsetMesh", kFluidSet, "-patch", kWallPatch, "-overwrite"}, "log.subsetMesh"});
+    // subsetMesh gives the wall faces it exposes (the staircase) a partialSlip valueFraction of 0 or of uninitialised
+    // memory: the scene's value again on every wall face.
+    if (scene.wall_slip_length > 0.0)
+      pre.push_back({"foamDictionary (wall slip)",
+                     {"foamDictionary", "0/U", "-entry", fmt::format("boundaryField/{}/valueFraction", kWallPatch),
+                      "-set", fmt::format("uniform {:.12g}", wallSlipValueFraction(scene, plan.grid))},
+                     "log.foamDictionary.slip"});
   }
   if (scene.probes.reservoir)
     pre.push_back({"topoSet (reservoir zone)", {"topoSet", "-dict", "system/topoSetDict.zones"}, "log.topoSet.zones"});

@@ -153,6 +153,26 @@ TEST(FoamRun, RunupCoarseVolumeBalanceAndOverflow) {
   EXPECT_NEAR(front, 1.1, 0.011);
 }
 
+// A Navier slip length is partialSlip on every wall face, the staircase's faces that subsetMesh exposes included: a
+// vanishing slip length gives the no-slip run's front and overflow (with the staircase's faces at the valueFraction
+// that subsetMesh leaves them, 0 or uninitialised, the front lies up to 6 % behind).
+TEST(FoamRun, VanishingSlipLengthOnTheStaircaseIsNoSlip) {
+  MPSV_REQUIRE_OPENFOAM();
+  const std::string args = "--set column.height=0.05 --set foam.cell=0.0125 --set time.end=1.2";
+  const fs::path no_slip = outputDir("runup_no_slip"), slip = outputDir("runup_slip_1e-7");
+  ASSERT_EQ(runFoam(sceneFile("runup.toml"), no_slip, args).status, 0);
+  const auto r = runFoam(sceneFile("runup.toml"), slip, args + " --set physics.wall_slip_length=1e-7");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(slip / "0/U");
+  std::stringstream u;
+  u << in.rdbuf();
+  EXPECT_NE(u.str().find("valueFraction   uniform 0.99998"), std::string::npos) << u.str();
+  const auto a = readCsv(no_slip / "series.csv"), b = readCsv(slip / "series.csv");
+  ASSERT_EQ(a.at("front_x").size(), b.at("front_x").size());
+  for (std::size_t k = 0; k < a.at("front_x").size(); ++k)
+    EXPECT_NEAR(b.at("front_x")[k], a.at("front_x")[k], 0.005 * a.at("front_x")[k]) << "row " << k;
+}
+
 // The run-up scene runs interIsoFoam; interFoam stays a scene choice (foam.solver). At 20 mm each completes,
 // keeps the water volume and writes the reservoir's mixture columns (compare/reservoir_mixture.hpp).
 TEST(FoamRun, RunupWithEitherSolverCompletesBalancedWithTheReservoirColumns) {
