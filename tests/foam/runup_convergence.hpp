@@ -2,7 +2,8 @@
 // one column height, MPS over the given spacings (each rung `replicas` times, the later ones from a jittered start)
 // and the cell code at 10, 7 and 5 mm; each code's final overflow must have a grid-convergence estimate (Celik et
 // al. 2008) and the two extrapolated overflows must lie within 5 % of each other. Prints both codes' order,
-// extrapolated q/q0 (with the replicas' bootstrap range) and GCI.
+// extrapolated q/q0 (with the replicas' bootstrap range) and GCI. `sets` adds scene overrides (--set KEY=VALUE ...),
+// `tag` names their study directory.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -14,14 +15,15 @@
 
 namespace mpsv::foamtest {
 
-inline void expectRunupConvergedAndAgreeing(double height, const std::string& mps_levels, int replicas) {
+inline void expectRunupConvergedAndAgreeing(double height, const std::string& mps_levels, int replicas,
+                                            const std::string& sets = "", const std::string& tag = "") {
   namespace fs = std::filesystem;
-  const fs::path dir = outputDir(fmt::format("runup_convergence_H{}", height));
-  const auto r =
-      shell(fmt::format("'{}' study-cost '{}' --set column.height={} --mps-levels {} --mps-replicas {} "
-                        "--foam-levels 0.01,0.007,0.005 --threads 2 --np 2 --out '{}'",
-                        MPSV_BINARY, sceneFile("runup.toml").string(), height, mps_levels, replicas, dir.string()),
-            fs::path(dir.string() + ".out"));
+  const fs::path dir = outputDir(fmt::format("runup_convergence_H{}{}", height, tag));
+  const auto r = shell(fmt::format("'{}' study-cost '{}' --set column.height={} {} --mps-levels {} --mps-replicas {} "
+                                   "--foam-levels 0.01,0.007,0.005 --threads 2 --np 2 --out '{}'",
+                                   MPSV_BINARY, sceneFile("runup.toml").string(), height, sets, mps_levels, replicas,
+                                   dir.string()),
+                       fs::path(dir.string() + ".out"));
   ASSERT_EQ(r.status, 0) << r.output;
   std::cout << r.output;
   const auto cost = readJson(dir / "cost.json");

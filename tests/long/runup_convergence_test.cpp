@@ -1,6 +1,8 @@
 // Run-up convergence at H = 0.10 m (label long; CI excludes it; about an hour): both extrapolated overflows within
 // 5 % (tests/foam/runup_convergence.hpp), MPS at 5, 2.5 and 1.25 mm, the cell code at 10, 7 and 5 mm. The 1.25 mm
-// rung completes with the scene's surface criterion by the neighbours' arrangement (docs/results.md, 12.12).
+// rung completes with the scene's surface criterion by the neighbours' arrangement (docs/results.md, 12.12). At
+// H = 0.05 m the codes agree with a Navier slip length of 2.5 mm at every wall, two runs per MPS rung (about 40
+// minutes; docs/results.md, 12.14); with no slip they do not (tests/open).
 #include "tests/foam/runup_convergence.hpp"
 
 namespace {
@@ -9,6 +11,13 @@ using namespace mpsv::foamtest;
 TEST(RunupConvergence, ExtrapolatedOverflowsAgreeWithinFivePercentAtH010) {
   MPSV_REQUIRE_OPENFOAM();
   expectRunupConvergedAndAgreeing(0.10, "0.005,0.0025,0.00125", 1);
+}
+
+TEST(RunupConvergence, WithASlipLengthTheExtrapolatedOverflowsAgreeWithinFivePercentAtH005) {
+  MPSV_REQUIRE_OPENFOAM();
+  expectRunupConvergedAndAgreeing(0.05, "0.005,0.0025,0.00125", 2,
+                                  "--set physics.wall_slip_length=0.0025 --set mps.viscosity.wall_velocity=mirrored",
+                                  "_slip2.5mm");
 }
 
 }  // namespace
