@@ -411,7 +411,6 @@ MeshPlan planMesh(const Scene& s) {
 }
 
 double wallSlipValueFraction(const Scene& s, const Grid& g) {
-  if (s.wall_slip_length <= 0.0) return 0.0;
   const double h = 0.5 * (g.dx + g.dy);  // dx and dy differ by the fit of the box only
   return h / (h + 2.0 * s.wall_slip_length);
 }

@@ -48,8 +48,8 @@ bool onFluidSide(const std::vector<Wall>& walls, double top, Vec2 p);
 // of the mesh (naming file, key, expectation).
 MeshPlan planMesh(const Scene& scene);
 
-// The walls' partialSlip valueFraction f = h / (h + 2b) for the scene's Navier slip length b (0: none, noSlip). The
-// face value (1 - f) u_c of the cell at h/2 then equals b times the one-sided gradient (u_c - u_w) / (h/2).
+// The walls' partialSlip valueFraction f = h / (h + 2b) for the scene's Navier slip length b (1 at b = 0, no slip).
+// The face value (1 - f) u_c of the cell at h/2 then equals b times the one-sided gradient (u_c - u_w) / (h/2).
 double wallSlipValueFraction(const Scene& scene, const Grid& grid);
 
 struct CaseOptions {
