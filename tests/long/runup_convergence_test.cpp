@@ -1,8 +1,9 @@
 // Run-up convergence at H = 0.10 m (label long; CI excludes it; about an hour): both extrapolated overflows within
 // 5 % (tests/foam/runup_convergence.hpp), MPS at 5, 2.5 and 1.25 mm, the cell code at 10, 7 and 5 mm. The 1.25 mm
 // rung completes with the scene's surface criterion by the neighbours' arrangement (docs/results.md, 12.12). At
-// H = 0.05 m the codes agree with a Navier slip length of 2.5 mm at every wall, two runs per MPS rung (about 40
-// minutes; docs/results.md, 12.14); with no slip they do not (tests/open).
+// H = 0.05 m with a Navier slip length of 2.5 mm at every wall, two runs per MPS rung (about 40 minutes), the
+// extrapolations agree; the codes answer the slip length in opposite directions on the cells' staircase, and
+// 2.5 mm is where they cross (docs/results.md, 12.14). With no slip they do not agree (tests/open).
 #include "tests/foam/runup_convergence.hpp"
 
 namespace {

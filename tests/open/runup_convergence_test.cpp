@@ -4,7 +4,8 @@
 // overflow about 16 % below interIsoFoam's extrapolation and 9 % below interFoam's; the two cell solvers differ by
 // 9 % themselves (docs/results.md, section 12.13). A ladder from 10 mm extrapolates near the cell code's value only
 // through its coarsest rung's scatter of a few dozen overflowing particles.
-// With a Navier slip length of 2.5 mm in both codes the two agree (tests/long, docs/results.md 12.14).
+// With a Navier slip length of 2.5 mm in both codes the two agree, where their opposite answers to the slip cross
+// (tests/long, docs/results.md 12.14).
 #include "tests/foam/runup_convergence.hpp"
 
 namespace {
