@@ -1,5 +1,5 @@
-// Viscosity: a += nu <lap u>, the MPS Laplacian model at x^n, with no-slip (or Navier slip) walls. The wall particles lie half a
-// spacing and more behind the wall line, the fluid half a spacing and more in front of it. With u = 0 at every wall
+// Viscosity: a += nu <lap u>, the MPS Laplacian model at x^n, with no-slip (or Navier slip) walls. The wall
+// particles lie half a spacing and more behind the wall line, the fluid half a spacing and more in front of it. With u = 0 at every wall
 // particle ("at_rest") the velocity seen through the wall flattens to zero instead of changing sign, and the no-slip
 // plane of the discrete operator lies behind the wall line (tests/scene/wall_friction_test.cpp).
 // "mirrored" gives a wall particle at depth d_w, seen from a fluid particle at distance d_i in front of the wall, the

@@ -22,13 +22,6 @@ std::string compareArgs(const fs::path& mps, const fs::path& foam, const fs::pat
                      sceneFile("dam_break.toml").string(), kCoarse, mps.string(), foam.string(), out.string(), extra);
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 int count(const std::string& text, const std::string& what) {
   int n = 0;
   for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;

@@ -163,10 +163,8 @@ TEST(FoamRun, VanishingSlipLengthOnTheStaircaseIsNoSlip) {
   ASSERT_EQ(runFoam(sceneFile("runup.toml"), no_slip, args).status, 0);
   const auto r = runFoam(sceneFile("runup.toml"), slip, args + " --set physics.wall_slip_length=1e-7");
   ASSERT_EQ(r.status, 0) << r.output;
-  std::ifstream in(slip / "0/U");
-  std::stringstream u;
-  u << in.rdbuf();
-  EXPECT_NE(u.str().find("valueFraction   uniform 0.99998"), std::string::npos) << u.str();
+  const std::string u = slurp(slip / "0/U");
+  EXPECT_NE(u.find("valueFraction   uniform 0.99998"), std::string::npos) << u;
   const auto a = readCsv(no_slip / "series.csv"), b = readCsv(slip / "series.csv");
   ASSERT_EQ(a.at("front_x").size(), b.at("front_x").size());
   for (std::size_t k = 0; k < a.at("front_x").size(); ++k)

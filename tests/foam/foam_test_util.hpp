@@ -46,6 +46,14 @@ inline bool openFoamAbsent() {
 inline fs::path outputDir(const std::string& name) { return fs::path(MPSV_TEST_OUTPUT) / "foam" / name; }
 inline fs::path sceneFile(const std::string& name) { return fs::path(MPSV_SOURCE_DIR) / "scenes" / name; }
 
+// A file's whole text; empty where it cannot be read.
+inline std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 struct CommandResult {
   int status = -1;
   std::string output;
@@ -57,10 +65,7 @@ inline CommandResult shell(const std::string& command, const fs::path& capture) 
   const int raw = std::system((command + " > '" + capture.string() + "' 2>&1").c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  std::ifstream in(capture);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
+  r.output = slurp(capture);
   return r;
 }
 

@@ -13,14 +13,8 @@
 
 namespace {
 using namespace mpsv;
+using foamtest::slurp;
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 Scene scene(const std::string& name, std::vector<Override> o = {}) { return loadScene(foamtest::sceneFile(name), o); }
 

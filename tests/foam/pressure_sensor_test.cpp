@@ -41,13 +41,6 @@ to = [0.087, 0.0]
 )";
 constexpr double kWetDepth = 0.06;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The tank scene with the two sensors, written beside the case.
 Scene sensorScene(const fs::path& dir) {
   fs::create_directories(dir);

@@ -19,11 +19,11 @@ inline void expectRunupConvergedAndAgreeing(double height, const std::string& mp
                                             const std::string& sets = "", const std::string& tag = "") {
   namespace fs = std::filesystem;
   const fs::path dir = outputDir(fmt::format("runup_convergence_H{}{}", height, tag));
-  const auto r = shell(fmt::format("'{}' study-cost '{}' --set column.height={} {} --mps-levels {} --mps-replicas {} "
-                                   "--foam-levels 0.01,0.007,0.005 --threads 2 --np 2 --out '{}'",
-                                   MPSV_BINARY, sceneFile("runup.toml").string(), height, sets, mps_levels, replicas,
-                                   dir.string()),
-                       fs::path(dir.string() + ".out"));
+  const auto r = shell(
+      fmt::format("'{}' study-cost '{}' --set column.height={} {} --mps-levels {} --mps-replicas {} "
+                  "--foam-levels 0.01,0.007,0.005 --threads 2 --np 2 --out '{}'",
+                  MPSV_BINARY, sceneFile("runup.toml").string(), height, sets, mps_levels, replicas, dir.string()),
+      fs::path(dir.string() + ".out"));
   ASSERT_EQ(r.status, 0) << r.output;
   std::cout << r.output;
   const auto cost = readJson(dir / "cost.json");

@@ -27,8 +27,7 @@ constexpr double kLength = 0.2, kDepth = 0.08;  // 100 x 40 particles; the diffu
 constexpr double kOverhang = 0.02;              // the floor reaches past both ends of the layer, beyond the kernel
 
 Scene slidingLayer(const std::string& wall_velocity, double slip) {
-  return parseScene(
-      fmt::format(R"([scene]
+  return parseScene(fmt::format(R"([scene]
 name = "sliding_layer"
 effects = ["viscosity"]
 [mps.viscosity]
@@ -62,10 +61,11 @@ output = 0.1
 [probes]
 bed = [[0.0, 0.0], [{length}, 0.0]]
 )",
-                  fmt::arg("nu", kNu), fmt::arg("length", kLength), fmt::arg("depth", kDepth), fmt::arg("l0", kL0),
-                  fmt::arg("end", kEnd), fmt::arg("wall", wall_velocity), fmt::arg("slip", slip), fmt::arg("overhang", kOverhang),
-                  fmt::arg("floor_end", kLength + kOverhang), fmt::arg("domain_end", kLength + 0.1)),
-      "sliding_layer_test.toml");
+                                fmt::arg("nu", kNu), fmt::arg("length", kLength), fmt::arg("depth", kDepth),
+                                fmt::arg("l0", kL0), fmt::arg("end", kEnd), fmt::arg("wall", wall_velocity),
+                                fmt::arg("slip", slip), fmt::arg("overhang", kOverhang),
+                                fmt::arg("floor_end", kLength + kOverhang), fmt::arg("domain_end", kLength + 0.1)),
+                    "sliding_layer_test.toml");
 }
 
 // The exact u / U at height y above the wall line after time t, no slip for b = 0.
