@@ -58,6 +58,8 @@ json meshJson(const foam::MeshPlan& plan) {
           {"dy", g.dy},
           {"depth", g.depth},
           {"box", {g.x0, g.y0, g.x1(), g.y1()}},
+          {"grid_angle_degrees", g.angle * 180.0 / std::acos(-1.0)},
+          {"grid_origin", {g.origin.x, g.origin.y}},
           {"grid_cells", g.cells()},
           {"fluid_cells", plan.fluidCells()},
           {"removed_cells", g.cells() - plan.fluidCells()},
@@ -113,7 +115,7 @@ int runFoam(const FoamOptions& o) {
   const foam::MeshPlan planned = foam::planMesh(scene);  // scene errors before anything is written
   const int np = std::max(1, o.processes);
   if (!o.case_only)
-    foam::checkOpenFoam(np, planned.needsSubset(), scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(),
+    foam::checkOpenFoam(np, planned, scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(),
                         scene.foam.solver);
 
   const fs::path dir = o.out;
@@ -121,8 +123,11 @@ int runFoam(const FoamOptions& o) {
   const foam::MeshPlan plan = foam::writeCase(scene, dir, {np});
   fs::copy_file(scene.file, dir / "scene.toml", fs::copy_options::overwrite_existing);
   const auto& g = plan.grid;
-  fmt::print("foam: case {} for scene '{}': {} x {} cells of {:.4g} x {:.4g} m, {} removed (staircase), {} left\n",
-             dir.string(), scene.name, g.nx, g.ny, g.dx, g.dy, g.cells() - plan.fluidCells(), plan.fluidCells());
+  fmt::print("foam: case {} for scene '{}': {} x {} cells of {:.4g} x {:.4g} m, {} removed (staircase), {} left{}\n",
+             dir.string(), scene.name, g.nx, g.ny, g.dx, g.dy, g.cells() - plan.fluidCells(), plan.fluidCells(),
+             g.turned() ? fmt::format("; grid turned by {:.6g} degrees about ({}, {})",
+                                      g.angle * 180.0 / std::acos(-1.0), g.origin.x, g.origin.y)
+                        : std::string());
   if (o.case_only) return 0;
 
   json run = {{"code", "interFoam"},

@@ -124,19 +124,24 @@ SampleMeasures measureCells(const CellSample& s, const Probes& probes) {
 
   if (probes.height_x) {
     const double hx = *probes.height_x;
-    std::size_t nearest = 0;
-    for (std::size_t c = 1; c < n; ++c)
-      if (std::abs(s.centre[c].x - hx) < std::abs(s.centre[nearest].x - hx)) nearest = c;
-    const double column_x = s.centre[nearest].x;
+    // The cells within h of the line x = hx, per row (centres closer than h/2 in y) the one nearest it: the column
+    // next to the wall on a grid of the scene's axes, and on a turned grid (foam.grid_along) too.
     std::vector<std::pair<double, int>> col;
     for (std::size_t c = 0; c < n; ++c)
-      if (std::abs(s.centre[c].x - column_x) < 0.5 * h) col.emplace_back(s.centre[c].y, static_cast<int>(c));
+      if (std::abs(s.centre[c].x - hx) <= h) col.emplace_back(s.centre[c].y, static_cast<int>(c));
     std::sort(col.begin(), col.end());
     std::vector<int> cells;
     std::vector<double> ys;
-    for (auto [y, c] : col) {
-      cells.push_back(c);
-      ys.push_back(y);
+    for (std::size_t k = 0; k < col.size();) {
+      std::size_t e = k;
+      int pick = col[k].second;
+      while (e < col.size() && col[e].first - col[k].first < 0.5 * h) {
+        if (std::abs(s.centre[col[e].second].x - hx) < std::abs(s.centre[pick].x - hx)) pick = col[e].second;
+        ++e;
+      }
+      cells.push_back(pick);
+      ys.push_back(s.centre[pick].y);
+      k = e;
     }
     const double top = lastCrossing(cells, ys, s, main, h, found);
     if (found) m.height_left = top - bedHeightAt(probes.bed, hx);

@@ -225,14 +225,15 @@ std::vector<PlanFace> wallFaces(const MeshPlan& plan) {
   const Grid& g = plan.grid;
   auto solid = [&](int i, int j) { return i < 0 || i >= g.nx || j < 0 || !plan.fluid[i + g.nx * j]; };
   std::vector<PlanFace> faces;
+  auto add = [&](Vec2 grid_centre, double length) { faces.push_back({g.toScene(grid_centre), length}); };
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       if (solid(i, j)) continue;
       const Vec2 c = g.centre(i, j);
-      if (solid(i - 1, j)) faces.push_back({{c.x - 0.5 * g.dx, c.y}, g.dy});
-      if (solid(i + 1, j)) faces.push_back({{c.x + 0.5 * g.dx, c.y}, g.dy});
-      if (solid(i, j - 1)) faces.push_back({{c.x, c.y - 0.5 * g.dy}, g.dx});
-      if (j + 1 < g.ny && solid(i, j + 1)) faces.push_back({{c.x, c.y + 0.5 * g.dy}, g.dx});
+      if (solid(i - 1, j)) add({c.x - 0.5 * g.dx, c.y}, g.dy);
+      if (solid(i + 1, j)) add({c.x + 0.5 * g.dx, c.y}, g.dy);
+      if (solid(i, j - 1)) add({c.x, c.y - 0.5 * g.dy}, g.dx);
+      if (j + 1 < g.ny && solid(i, j + 1)) add({c.x, c.y + 0.5 * g.dy}, g.dx);
     }
   return faces;
 }
@@ -321,7 +322,81 @@ void writeSensorZones(const Scene& s, const MeshPlan& plan, const fs::path& dir)
                 actions + ");\n");
 }
 
+// The grid of a scene without foam.grid_along: the walls' bounding box clipped to the domain, cells adjusted to fit
+// it exactly.
+Grid sceneAxesGrid(const Scene& s) {
+  const std::string file = s.file.string();
+  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
+  for (const Wall& w : s.walls)
+    for (const Vec2& p : w.points) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+  lo = {std::max(lo.x, s.domain.min.x), std::max(lo.y, s.domain.min.y)};
+  hi = {std::min(hi.x, s.domain.max.x), std::min(hi.y, s.domain.max.y)};
+  if (!(hi.x > lo.x) || !(hi.y > lo.y))
+    throw SceneError(fmt::format("{}: key 'walls': expected walls that enclose an area inside the domain", file));
+  Grid g;
+  g.x0 = lo.x;
+  g.y0 = lo.y;
+  g.nx = std::max(1, static_cast<int>(std::lround((hi.x - lo.x) / s.foam.cell)));
+  g.ny = std::max(1, static_cast<int>(std::lround((hi.y - lo.y) / s.foam.cell)));
+  g.dx = (hi.x - lo.x) / g.nx;
+  g.dy = (hi.y - lo.y) / g.ny;
+  return g;
+}
+
+// The grid turned along foam.grid_along: its frame has the first point as origin and the segment as x axis, the
+// block spans the walls' points in that frame out to whole cells of exactly foam.cell, so that grid lines run
+// through the origin and along the segment.
+Grid turnedGrid(const Scene& s) {
+  const Vec2 a = s.foam.grid_along[0], b = s.foam.grid_along[1];
+  Grid g;
+  g.origin = a;
+  g.angle = std::atan2(b.y - a.y, b.x - a.x);
+  const double h = s.foam.cell;
+  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
+  for (const Wall& w : s.walls)
+    for (const Vec2& p : w.points) {
+      const Vec2 q = g.toGrid(p);
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    }
+  // Whole cells from the origin; a wall point within 1e-9 cells of a grid line lies on it.
+  const double eps = 1e-9;
+  const double i0 = std::floor(lo.x / h + eps), j0 = std::floor(lo.y / h + eps);
+  g.x0 = i0 * h;
+  g.y0 = j0 * h;
+  g.nx = std::max(1, static_cast<int>(std::ceil(hi.x / h - eps) - i0));
+  g.ny = std::max(1, static_cast<int>(std::ceil(hi.y / h - eps) - j0));
+  g.dx = g.dy = h;
+  return g;
+}
+
 }  // namespace
+
+Vec2 Grid::toScene(Vec2 p) const {
+  if (angle == 0.0) return {origin.x + p.x, origin.y + p.y};
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {origin.x + c * p.x - s * p.y, origin.y + s * p.x + c * p.y};
+}
+
+Vec2 Grid::toGrid(Vec2 p) const {
+  const Vec2 d{p.x - origin.x, p.y - origin.y};
+  if (angle == 0.0) return d;
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * d.x + s * d.y, -s * d.x + c * d.y};
+}
+
+Box Grid::sceneBox() const {
+  Box b{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}};
+  for (const Vec2 corner : {Vec2{x0, y0}, Vec2{x1(), y0}, Vec2{x1(), y1()}, Vec2{x0, y1()}}) {
+    const Vec2 p = toScene(corner);
+    b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y)};
+    b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
+  }
+  return b;
+}
 
 int MeshPlan::fluidCells() const { return static_cast<int>(std::count(fluid.begin(), fluid.end(), true)); }
 
@@ -339,39 +414,28 @@ MeshPlan planMesh(const Scene& s) {
   const std::string file = s.file.string();
   if (!(s.foam.cell > 0.0))
     throw SceneError(fmt::format("{}: key 'foam.cell': expected a cell size > 0 in m, got {}", file, s.foam.cell));
-  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
-  for (const Wall& w : s.walls)
-    for (const Vec2& p : w.points) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    }
-  lo = {std::max(lo.x, s.domain.min.x), std::max(lo.y, s.domain.min.y)};
-  hi = {std::min(hi.x, s.domain.max.x), std::min(hi.y, s.domain.max.y)};
-  if (!(hi.x > lo.x) || !(hi.y > lo.y))
-    throw SceneError(fmt::format("{}: key 'walls': expected walls that enclose an area inside the domain", file));
-
   MeshPlan plan;
   Grid& g = plan.grid;
-  g.x0 = lo.x;
-  g.y0 = lo.y;
-  g.nx = std::max(1, static_cast<int>(std::lround((hi.x - lo.x) / s.foam.cell)));
-  g.ny = std::max(1, static_cast<int>(std::lround((hi.y - lo.y) / s.foam.cell)));
+  g = s.foam.grid_along.empty() ? sceneAxesGrid(s) : turnedGrid(s);
   if (g.nx < 4 || g.ny < 4)
     throw SceneError(fmt::format(
         "{}: key 'foam.cell': expected a cell size that gives at least 4 cells across the walls' box ({} x {} m), "
         "got {}",
-        file, hi.x - lo.x, hi.y - lo.y, s.foam.cell));
+        file, g.x1() - g.x0, g.y1() - g.y0, s.foam.cell));
   if (static_cast<double>(g.nx) * g.ny > 5e6)
     throw SceneError(fmt::format("{}: key 'foam.cell': {} gives {} x {} cells; expected at most 5 million", file,
                                  s.foam.cell, g.nx, g.ny));
-  g.dx = (hi.x - lo.x) / g.nx;
-  g.dy = (hi.y - lo.y) / g.ny;
   g.depth = std::min(g.dx, g.dy);
 
-  const double top = g.y1();
+  // A turned block reaches beyond the domain at its corners: cells outside it are solid too.
+  const bool turned = g.turned();
+  const double top = g.sceneBox().max.y;
   plan.fluid.assign(static_cast<std::size_t>(g.cells()), false);
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) plan.fluid[i + g.nx * j] = onFluidSide(s.walls, top, g.centre(i, j));
+    for (int i = 0; i < g.nx; ++i) {
+      const Vec2 c = g.toScene(g.centre(i, j));
+      plan.fluid[i + g.nx * j] = onFluidSide(s.walls, top, c) && (!turned || s.domain.contains(c));
+    }
   if (plan.fluidCells() == 0)
     throw SceneError(fmt::format("{}: key 'walls': no cell centre lies on the fluid side (left) of the walls", file));
 
@@ -541,7 +605,8 @@ actions
   };
   if (s.column)
     region("column", {s.column->x, s.column->y}, {s.column->x + s.column->width, s.column->y + s.column->height});
-  for (const Pool& p : s.pools) region("pool " + p.name, {p.x_min, g.y0 - g.dy}, {p.x_max, p.level});
+  const double below = g.sceneBox().min.y - g.dy;
+  for (const Pool& p : s.pools) region("pool " + p.name, {p.x_min, below}, {p.x_max, p.level});
   writeDict(dir, "system", "setFieldsDict", "dictionary",
             fmt::format(R"(defaultFieldValues
 (

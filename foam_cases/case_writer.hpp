@@ -3,7 +3,9 @@
 // The mesh is a uniform Cartesian block over the walls' bounding box (clipped to the scene's domain, up to the
 // top of the walls). Where the walls are not axis-aligned, the cells whose centre lies on the solid side of the
 // walls are removed (topoSet + subsetMesh), which leaves a staircase of orthogonal cells: this OpenFOAM build
-// diverges on non-orthogonal cells (foam_cases/README.md).
+// diverges on non-orthogonal cells (foam_cases/README.md). With foam.grid_along the block is laid out in a frame
+// turned so that one wall segment lies on a grid line, and turned back after the cut (transformPoints): that
+// segment is then exact and the other walls are staircases.
 #pragma once
 
 #include <filesystem>
@@ -14,16 +16,25 @@
 
 namespace mpsv::foam {
 
-// The uniform grid the mesh is cut from. Cell (i, j) has index i + nx * j, blockMesh's numbering.
+// The uniform grid the mesh is cut from. Cell (i, j) has index i + nx * j, blockMesh's numbering. Its coordinates
+// are those of the grid's own frame; a point p of that frame lies at origin + R(angle) p in the scene (the identity
+// unless foam.grid_along turns the grid).
 struct Grid {
-  double x0 = 0.0, y0 = 0.0;  // lower-left corner [m]
+  double x0 = 0.0, y0 = 0.0;  // lower-left corner [m], grid frame
   int nx = 0, ny = 0;
-  double dx = 0.0, dy = 0.0;  // cell size [m]; the scene's foam.cell, adjusted to fit the box exactly
+  double dx = 0.0, dy = 0.0;  // cell size [m]; the scene's foam.cell, adjusted to fit the box exactly when not turned
   double depth = 0.0;         // thickness of the one-cell-thick 2D mesh [m]
+  Vec2 origin{0.0, 0.0};      // the grid frame's origin in the scene [m]
+  double angle = 0.0;         // its x axis against the scene's, counter-clockwise [rad]
   double x1() const { return x0 + nx * dx; }
   double y1() const { return y0 + ny * dy; }
   Vec2 centre(int i, int j) const { return {x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dy}; }
   int cells() const { return nx * ny; }
+  bool turned() const { return angle != 0.0 || origin.x != 0.0 || origin.y != 0.0; }
+  Vec2 toScene(Vec2 p) const;
+  Vec2 toGrid(Vec2 p) const;
+  // The scene-frame bounding box of the block.
+  Box sceneBox() const;
 };
 
 // A rectangle of grid cells, inclusive index ranges.

@@ -198,7 +198,8 @@ void SolverLogState::parse(const std::string& text) {
   pending_.erase(0, start);
 }
 
-void checkOpenFoam(int processes, bool needs_subset, bool needs_zones, const std::string& solver) {
+void checkOpenFoam(int processes, const MeshPlan& plan, bool needs_zones, const std::string& solver) {
+  const bool needs_subset = plan.needsSubset();
   const char* env = std::getenv("WM_PROJECT_DIR");
   if (env == nullptr || *env == '\0') {
     if (fs::exists(fs::path(kDefaultFoamDir) / "etc" / "controlDict"))
@@ -215,6 +216,7 @@ void checkOpenFoam(int processes, bool needs_subset, bool needs_zones, const std
   std::vector<std::string> exes = {"blockMesh", "setFields", solver};
   if (needs_subset || needs_zones) exes.push_back("topoSet");
   if (needs_subset) exes.insert(exes.end(), {"subsetMesh", "foamDictionary"});
+  if (plan.grid.turned()) exes.push_back("transformPoints");
   if (processes > 1) exes.insert(exes.end(), {"decomposePar", "reconstructPar", "mpirun"});
   for (const auto& e : exes)
     if (onPath(e).empty())
@@ -240,6 +242,17 @@ std::vector<Stage> preStages(const Scene& scene, const MeshPlan& plan, int np) {
                      {"foamDictionary", "0/U", "-entry", fmt::format("boundaryField/{}/valueFraction", kWallPatch),
                       "-set", fmt::format("uniform {:.12g}", wallSlipValueFraction(scene, plan.grid))},
                      "log.foamDictionary.slip"});
+  }
+  // A grid laid out turned (foam.grid_along) is turned back into the scene's frame before anything is placed in it.
+  const Grid& g = plan.grid;
+  if (g.turned()) {
+    const double pi = std::acos(-1.0);
+    pre.push_back({"transformPoints (grid angle)",
+                   {"transformPoints", "-rollPitchYaw", fmt::format("(0 0 {:.15g})", g.angle * 180.0 / pi)},
+                   "log.transformPoints.angle"});
+    pre.push_back({"transformPoints (grid origin)",
+                   {"transformPoints", "-translate", fmt::format("({:.15g} {:.15g} 0)", g.origin.x, g.origin.y)},
+                   "log.transformPoints.origin"});
   }
   if (scene.probes.reservoir)
     pre.push_back({"topoSet (reservoir zone)", {"topoSet", "-dict", "system/topoSetDict.zones"}, "log.topoSet.zones"});
@@ -382,7 +395,7 @@ RunResult runCase(const fs::path& dir, const Scene& scene, const MeshPlan& plan,
   const auto t_start = std::chrono::steady_clock::now();
   const int np = std::max(1, options.processes);
   const std::string& app = scene.foam.solver;  // interFoam or interIsoFoam, both read the same case
-  checkOpenFoam(np, plan.needsSubset(), scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(), app);
+  checkOpenFoam(np, plan, scene.probes.reservoir.has_value() || !scene.probes.pressure.empty(), app);
   RunResult result;
   const SignalForward forward;
   g_interrupted = 0;

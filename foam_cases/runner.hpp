@@ -65,7 +65,7 @@ struct SolverLogState {
 // The executables a run needs (`solver`: the scene's foam.solver), looked up on PATH, and OpenFOAM's installation
 // (WM_PROJECT_DIR, set to /usr/share/openfoam when unset and present). Throws StageError (stage "OpenFOAM") saying
 // what is missing.
-void checkOpenFoam(int processes, bool needs_subset, bool needs_zones, const std::string& solver = "interFoam");
+void checkOpenFoam(int processes, const MeshPlan& plan, bool needs_zones, const std::string& solver = "interFoam");
 
 // Runs the case written by writeCase. On failure throws StageError; the partial case stays on disk.
 RunResult runCase(const std::filesystem::path& dir, const Scene& scene, const MeshPlan& plan,

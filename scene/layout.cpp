@@ -118,7 +118,12 @@ std::vector<TableDeclaration> makeLayout() {
             .byDefault(0.0),
         S::text("solver", "the OpenFOAM solver: interFoam (MULES) or interIsoFoam (isoAdvector, a sharp interface)")
             .oneOf({"interFoam", "interIsoFoam"})
-            .byDefault(std::string("interFoam"))}},
+            .byDefault(std::string("interFoam")),
+        S::polyline("grid_along",
+                    "two points [[x, y], [x, y]] in m: the cell grid is turned so that a grid line runs through both "
+                    "(a sloping wall segment then is exact, the other walls staircases)",
+                    2)
+            .optionalKey("none: the grid's axes are the scene's")}},
       {"time",
        parser,
        "end time and output intervals of both codes",

@@ -362,6 +362,15 @@ void readFoam(TableReader& root, Scene& s) {
   f.air_viscosity = v.number("air_viscosity");
   f.surface_tension = v.number("surface_tension");
   f.solver = v.text("solver");
+  if (v.has("grid_along")) {
+    f.grid_along = v.polyline("grid_along");
+    if (f.grid_along.size() != 2)
+      r.fail("grid_along", fmt::format("exactly two points [[x, y], [x, y]] (this array has {})", f.grid_along.size()),
+             r.find("grid_along"));
+    const Vec2 a = f.grid_along[0], b = f.grid_along[1];
+    if (!(std::hypot(b.x - a.x, b.y - a.y) > 1e-9))
+      r.fail("grid_along", fmt::format("two distinct points (both are ({}, {}))", a.x, a.y), r.find("grid_along"));
+  }
   r.finish();
 }
 

@@ -90,6 +90,9 @@ struct FoamNumerics {
   double surface_tension = 0.0;
   // "interFoam" (MULES, algebraic compression) or "interIsoFoam" (isoAdvector, geometric; needs no compression).
   std::string solver = "interFoam";
+  // Two points [m] the grid's lines follow (a grid line through both, cells of exactly `cell`); empty: the grid's
+  // axes are the scene's. Laid along a sloping wall segment, it makes that segment exact instead of a staircase.
+  std::vector<Vec2> grid_along;
 };
 
 struct TimeControl {

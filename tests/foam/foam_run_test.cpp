@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "compare/foam_case.hpp"
 #include "foam_cases/case_writer.hpp"
 #include "foam_cases/runner.hpp"
 #include "scene/scene.hpp"
@@ -169,6 +170,43 @@ TEST(FoamRun, VanishingSlipLengthOnTheStaircaseIsNoSlip) {
   ASSERT_EQ(a.at("front_x").size(), b.at("front_x").size());
   for (std::size_t k = 0; k < a.at("front_x").size(); ++k)
     EXPECT_NEAR(b.at("front_x")[k], a.at("front_x")[k], 0.005 * a.at("front_x")[k]) << "row " << k;
+}
+
+// foam.grid_along lays the grid along the slope: the mesh the solver runs on has the slope as a grid line (the first
+// cells above it have their centres half a cell from it), the floor is the staircase instead, and the run keeps its
+// water and climbs to the crest (the 12.5 mm run-up at H = 0.05 m to t = 1.2 s).
+TEST(FoamRun, GridAlongTheSlopeRunsOnAnExactSlope) {
+  MPSV_REQUIRE_OPENFOAM();
+  const fs::path dir = outputDir("runup_grid_along");
+  const double h = 0.0125;
+  const auto r = runFoam(sceneFile("runup.toml"), dir,
+                         "--set column.height=0.05 --set foam.cell=0.0125 --set time.end=1.2 "
+                         "--set 'foam.grid_along=[[0.8, 0.0], [1.1, 0.03]]'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto run = readJson(dir / "run.json");
+  EXPECT_NEAR(run["mesh"]["grid_angle_degrees"].get<double>(), std::atan(0.1) * 180.0 / std::acos(-1.0), 1e-9);
+  const compare::foam::CaseReader reader(dir);
+  const auto& cells = reader.geometry();
+  // Over the slope's inner part, the centres nearest the slope lie h/2 above it: the bed is a grid line.
+  const double slope_normal = 1.0 / std::sqrt(1.01);
+  int near_slope = 0;
+  for (const Vec2& c : cells.centre) {
+    if (c.x < 0.82 || c.x > 1.08) continue;
+    const double d = (c.y - 0.1 * (c.x - 0.8)) * slope_normal;  // signed distance from the slope line
+    EXPECT_GT(d, 0.5 * h - 1e-9) << "a cell centre below the slope's first row at x = " << c.x;
+    if (d < 0.5 * h + 1e-9) ++near_slope;
+  }
+  EXPECT_GE(near_slope, 20);
+  auto s = readCsv(dir / "series.csv");
+  const double v0 = s["fluid_volume"].front();
+  double worst = 0.0, front = 0.0;
+  for (double v : s["fluid_volume"]) worst = std::max(worst, std::abs(v - v0) / v0);
+  for (double x : s["front_x"]) front = std::max(front, x);
+  std::cout << "grid along the slope: volume balance " << worst << ", furthest front " << front << " m, " << near_slope
+            << " cells half a cell above the slope\n";
+  EXPECT_LE(worst, 0.005);
+  EXPECT_GT(front, 1.0);
+  EXPECT_NEAR(s["height_left"].front(), 0.05, 0.5 * h);
 }
 
 // The run-up scene runs interIsoFoam; interFoam stays a scene choice (foam.solver). At 20 mm each completes,

@@ -167,6 +167,62 @@ TEST(FoamGenerator, WallSlipLengthBecomesPartialSlip) {
   EXPECT_EQ(u.find("noSlip"), std::string::npos) << u;
 }
 
+// foam.grid_along turns the grid so that the slope is a grid line: the bed cells above it have their faces on it,
+// the cells are exactly foam.cell, and the floor before the toe becomes the staircase instead.
+TEST(FoamGenerator, GridAlongTheSlopeMakesTheSlopeAGridLine) {
+  const auto plan =
+      foam::planMesh(scene("runup.toml", {{"foam.cell", "0.01"}, {"foam.grid_along", "[[0.8, 0.0], [1.1, 0.03]]"}}));
+  const auto& g = plan.grid;
+  ASSERT_TRUE(g.turned());
+  EXPECT_NEAR(g.angle, std::atan(0.1), 1e-15);
+  EXPECT_EQ(g.dx, 0.01);
+  EXPECT_EQ(g.dy, 0.01);
+  for (const Vec2 p : {Vec2{0.0, 0.4}, Vec2{1.1, -0.2}, Vec2{1.5, 0.4}}) {
+    const Vec2 q = g.toScene(g.toGrid(p));
+    EXPECT_NEAR(q.x, p.x, 1e-14);
+    EXPECT_NEAR(q.y, p.y, 1e-14);
+  }
+  const Vec2 crest = g.toGrid({1.1, 0.03});
+  EXPECT_NEAR(crest.y, 0.0, 1e-15);  // the crest on the grid line through the toe
+  // Along the slope (0 < x' < 0.3015 in the grid frame) the row above y' = 0 is fluid and the row below solid.
+  const double y_line = -g.y0 / g.dy;
+  ASSERT_NEAR(y_line, std::round(y_line), 1e-9);
+  const int j_above = static_cast<int>(std::round(y_line));
+  int slope_cells = 0;
+  for (int i = 0; i < g.nx; ++i) {
+    const double x = g.centre(i, j_above).x;
+    if (x < 0.5 * g.dx || x > crest.x - 0.5 * g.dx) continue;
+    ++slope_cells;
+    EXPECT_TRUE(plan.fluid[i + g.nx * j_above]) << "column " << i;
+    EXPECT_FALSE(plan.fluid[i + g.nx * (j_above - 1)]) << "column " << i;
+  }
+  EXPECT_EQ(slope_cells, 30);
+  // Every cell is fluid exactly when its centre is on the fluid side in the scene and inside the domain.
+  const auto& s = scene("runup.toml");
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const Vec2 c = g.toScene(g.centre(i, j));
+      const bool expected = foam::onFluidSide(s.walls, g.sceneBox().max.y, c) && s.domain.contains(c);
+      ASSERT_EQ(plan.fluid[i + g.nx * j], expected) << i << ", " << j;
+    }
+  // The grid covers the walls: the block reaches below the pit floor and beyond both side walls.
+  const Box b = g.sceneBox();
+  EXPECT_LE(b.min.y, -0.2);
+  EXPECT_LE(b.min.x, 0.0);
+  EXPECT_GE(b.max.x, 1.5);
+}
+
+TEST(FoamGenerator, GridAlongNeedsTwoDistinctPoints) {
+  for (const char* value : {"[[0.8, 0.0], [1.1, 0.03], [1.5, 0.03]]", "[[0.8, 0.0], [0.8, 0.0]]"}) {
+    try {
+      scene("runup.toml", {{"foam.grid_along", value}});
+      FAIL() << "expected a SceneError for " << value;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("foam.grid_along"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(FoamGenerator, PoolsBecomeSetFieldsBoxes) {
   const auto s = scene("still_water_slope.toml");
   const fs::path dir = foamtest::outputDir("generator_pools");

@@ -6,6 +6,8 @@
 
 #include "compare/definitions.hpp"
 #include "compare/foam_reader.hpp"
+#include "foam_cases/case_writer.hpp"
+#include "scene/scene.hpp"
 #include "tests/foam/foam_test_util.hpp"
 
 namespace {
@@ -229,6 +231,36 @@ TEST(CellMeasures, FrontOnAStaircaseSlope) {
   p.bed = {{0, 0}, {1.2, 0.6}};  // slope 1/2 through the step corners
   const auto meas = compare::measureCells(s, p);
   EXPECT_NEAR(meas.front_x, 0.55 + 0.05, 1e-12);
+}
+
+// On the run-up's grid turned along the slope (foam.grid_along) the column next to the left wall is a staircase too:
+// the residual height is read from the cells nearest the wall at each height, not from one grid column.
+TEST(CellMeasures, HeightAtTheWallOnATurnedGrid) {
+  const Scene scene = loadScene(fs::path(MPSV_SOURCE_DIR) / "scenes/runup.toml",
+                                {{"foam.cell", "0.0125"}, {"foam.grid_along", "[[0.8, 0.0], [1.1, 0.03]]"}});
+  const auto plan = foam::planMesh(scene);
+  const auto& g = plan.grid;
+  compare::CellSample s;
+  s.cell_size = g.dx;
+  std::vector<int> index(g.cells(), -1);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      if (!plan.fluid[i + g.nx * j]) continue;
+      const Vec2 p = g.toScene(g.centre(i, j));
+      index[i + g.nx * j] = static_cast<int>(s.alpha.size());
+      s.centre.push_back(p);
+      s.area.push_back(g.dx * g.dy);
+      s.alpha.push_back(p.x < 0.4 && p.y < 0.05 ? 1.0 : 0.0);  // the column at H = 0.05 m
+    }
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int k = index[i + g.nx * j];
+      if (k < 0) continue;
+      if (i + 1 < g.nx && index[i + 1 + g.nx * j] >= 0) s.links.emplace_back(k, index[i + 1 + g.nx * j]);
+      if (j + 1 < g.ny && index[i + g.nx * (j + 1)] >= 0) s.links.emplace_back(k, index[i + g.nx * (j + 1)]);
+    }
+  const auto meas = compare::measureCells(s, scene.probes);
+  EXPECT_NEAR(meas.height_left, 0.05, 0.5 * g.dx);
 }
 
 }  // namespace
