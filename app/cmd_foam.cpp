@@ -58,7 +58,7 @@ json meshJson(const foam::MeshPlan& plan) {
           {"dy", g.dy},
           {"depth", g.depth},
           {"box", {g.x0, g.y0, g.x1(), g.y1()}},
-          {"grid_angle_degrees", g.angle * 180.0 / std::acos(-1.0)},
+          {"grid_angle_degrees", g.angleDegrees()},
           {"grid_origin", {g.origin.x, g.origin.y}},
           {"grid_cells", g.cells()},
           {"fluid_cells", plan.fluidCells()},
@@ -125,8 +125,8 @@ int runFoam(const FoamOptions& o) {
   const auto& g = plan.grid;
   fmt::print("foam: case {} for scene '{}': {} x {} cells of {:.4g} x {:.4g} m, {} removed (staircase), {} left{}\n",
              dir.string(), scene.name, g.nx, g.ny, g.dx, g.dy, g.cells() - plan.fluidCells(), plan.fluidCells(),
-             g.turned() ? fmt::format("; grid turned by {:.6g} degrees about ({}, {})",
-                                      g.angle * 180.0 / std::acos(-1.0), g.origin.x, g.origin.y)
+             g.turned() ? fmt::format("; grid turned by {:.6g} degrees about ({}, {})", g.angleDegrees(), g.origin.x,
+                                      g.origin.y)
                         : std::string());
   if (o.case_only) return 0;
 

@@ -65,6 +65,24 @@ double lastCrossing(const std::vector<int>& row, const std::vector<double>& pos,
   return best;
 }
 
+// Candidate cells sorted by a coordinate, (coordinate, cell): per window of cells closer than `width` to the window's
+// first, the one with the smallest distance. A row of cells along a line, one per grid column or row crossing it.
+template <class Distance>
+std::vector<int> nearestPerWindow(const std::vector<std::pair<double, int>>& sorted, double width, Distance distance) {
+  std::vector<int> picked;
+  for (std::size_t k = 0; k < sorted.size();) {
+    std::size_t e = k;
+    int pick = sorted[k].second;
+    while (e < sorted.size() && sorted[e].first - sorted[k].first < width) {
+      if (distance(sorted[e].second) < distance(pick)) pick = sorted[e].second;
+      ++e;
+    }
+    picked.push_back(pick);
+    k = e;
+  }
+  return picked;
+}
+
 double bedHeightAt(const std::vector<Vec2>& bed, double x) {
   for (std::size_t k = 0; k + 1 < bed.size(); ++k) {
     const Vec2 a = bed[k], b = bed[k + 1];
@@ -105,19 +123,9 @@ SampleMeasures measureCells(const CellSample& s, const Probes& probes) {
     if (dist[c] <= h) near.emplace_back(p.x, static_cast<int>(c));
   }
   std::sort(near.begin(), near.end());
-  std::vector<int> row;
+  const std::vector<int> row = nearestPerWindow(near, 0.5 * h, [&](int c) { return dist[c]; });
   std::vector<double> xs;
-  for (std::size_t k = 0; k < near.size();) {
-    std::size_t e = k;
-    int pick = near[k].second;
-    while (e < near.size() && near[e].first - near[k].first < 0.5 * h) {
-      if (dist[near[e].second] < dist[pick]) pick = near[e].second;
-      ++e;
-    }
-    row.push_back(pick);
-    xs.push_back(s.centre[pick].x);
-    k = e;
-  }
+  for (int c : row) xs.push_back(s.centre[c].x);
   bool found = false;
   const double front = lastCrossing(row, xs, s, main, h, found);
   m.front_x = found ? front : 0.0;
@@ -130,19 +138,9 @@ SampleMeasures measureCells(const CellSample& s, const Probes& probes) {
     for (std::size_t c = 0; c < n; ++c)
       if (std::abs(s.centre[c].x - hx) <= h) col.emplace_back(s.centre[c].y, static_cast<int>(c));
     std::sort(col.begin(), col.end());
-    std::vector<int> cells;
+    const std::vector<int> cells = nearestPerWindow(col, 0.5 * h, [&](int c) { return std::abs(s.centre[c].x - hx); });
     std::vector<double> ys;
-    for (std::size_t k = 0; k < col.size();) {
-      std::size_t e = k;
-      int pick = col[k].second;
-      while (e < col.size() && col[e].first - col[k].first < 0.5 * h) {
-        if (std::abs(s.centre[col[e].second].x - hx) < std::abs(s.centre[pick].x - hx)) pick = col[e].second;
-        ++e;
-      }
-      cells.push_back(pick);
-      ys.push_back(s.centre[pick].y);
-      k = e;
-    }
+    for (int c : cells) ys.push_back(s.centre[c].y);
     const double top = lastCrossing(cells, ys, s, main, h, found);
     if (found) m.height_left = top - bedHeightAt(probes.bed, hx);
   }

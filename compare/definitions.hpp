@@ -61,8 +61,9 @@ struct CellSample {
 // nearest the bed. Walking the bed cells in x, front_x is the largest x where alpha.water falls through 0.5
 // from a main-body cell to the next bed cell, interpolated linearly between their centres (the cell's far
 // edge when the main body fills the last bed cell). height_left likewise, vertically, in the cells within h of the
-// line x = height_x (per row, centres closer than h/2 in y, the one nearest it), minus the bed height there. Volumes are sums of alpha * area; the overflow
-// over cells whose centre lies in the reservoir region. No sand in interFoam: overflow_sand_volume = 0.
+// line x = height_x (per row, centres closer than h/2 in y, the one nearest it), minus the bed height there.
+// Volumes are sums of alpha * area; the overflow over cells whose centre lies in the reservoir region. No sand in
+// interFoam: overflow_sand_volume = 0.
 SampleMeasures measureCells(const CellSample& sample, const Probes& probes);
 
 }  // namespace mpsv::compare

@@ -322,18 +322,25 @@ void writeSensorZones(const Scene& s, const MeshPlan& plan, const fs::path& dir)
                 actions + ");\n");
 }
 
+// The bounding box of the walls' points in the frame of `frame` (the scene's own for a grid not turned).
+Box wallsBox(const Scene& s, const Grid& frame) {
+  Box b{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}};
+  for (const Wall& w : s.walls)
+    for (const Vec2& p : w.points) {
+      const Vec2 q = frame.toGrid(p);
+      b.min = {std::min(b.min.x, q.x), std::min(b.min.y, q.y)};
+      b.max = {std::max(b.max.x, q.x), std::max(b.max.y, q.y)};
+    }
+  return b;
+}
+
 // The grid of a scene without foam.grid_along: the walls' bounding box clipped to the domain, cells adjusted to fit
 // it exactly.
 Grid sceneAxesGrid(const Scene& s) {
   const std::string file = s.file.string();
-  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
-  for (const Wall& w : s.walls)
-    for (const Vec2& p : w.points) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    }
-  lo = {std::max(lo.x, s.domain.min.x), std::max(lo.y, s.domain.min.y)};
-  hi = {std::min(hi.x, s.domain.max.x), std::min(hi.y, s.domain.max.y)};
+  const Box walls = wallsBox(s, Grid{});
+  const Vec2 lo{std::max(walls.min.x, s.domain.min.x), std::max(walls.min.y, s.domain.min.y)};
+  const Vec2 hi{std::min(walls.max.x, s.domain.max.x), std::min(walls.max.y, s.domain.max.y)};
   if (!(hi.x > lo.x) || !(hi.y > lo.y))
     throw SceneError(fmt::format("{}: key 'walls': expected walls that enclose an area inside the domain", file));
   Grid g;
@@ -355,13 +362,8 @@ Grid turnedGrid(const Scene& s) {
   g.origin = a;
   g.angle = std::atan2(b.y - a.y, b.x - a.x);
   const double h = s.foam.cell;
-  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
-  for (const Wall& w : s.walls)
-    for (const Vec2& p : w.points) {
-      const Vec2 q = g.toGrid(p);
-      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
-      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-    }
+  const Box walls = wallsBox(s, g);
+  const Vec2 lo = walls.min, hi = walls.max;
   // Whole cells from the origin; a wall point within 1e-9 cells of a grid line lies on it.
   const double eps = 1e-9;
   const double i0 = std::floor(lo.x / h + eps), j0 = std::floor(lo.y / h + eps);

@@ -31,6 +31,7 @@ struct Grid {
   Vec2 centre(int i, int j) const { return {x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dy}; }
   int cells() const { return nx * ny; }
   bool turned() const { return angle != 0.0 || origin.x != 0.0 || origin.y != 0.0; }
+  double angleDegrees() const { return angle * 180.0 / 3.14159265358979323846; }
   Vec2 toScene(Vec2 p) const;
   Vec2 toGrid(Vec2 p) const;
   // The scene-frame bounding box of the block.

@@ -246,9 +246,8 @@ std::vector<Stage> preStages(const Scene& scene, const MeshPlan& plan, int np) {
   // A grid laid out turned (foam.grid_along) is turned back into the scene's frame before anything is placed in it.
   const Grid& g = plan.grid;
   if (g.turned()) {
-    const double pi = std::acos(-1.0);
     pre.push_back({"transformPoints (grid angle)",
-                   {"transformPoints", "-rollPitchYaw", fmt::format("(0 0 {:.15g})", g.angle * 180.0 / pi)},
+                   {"transformPoints", "-rollPitchYaw", fmt::format("(0 0 {:.15g})", g.angleDegrees())},
                    "log.transformPoints.angle"});
     pre.push_back({"transformPoints (grid origin)",
                    {"transformPoints", "-translate", fmt::format("({:.15g} {:.15g} 0)", g.origin.x, g.origin.y)},
