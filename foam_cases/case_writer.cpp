@@ -481,11 +481,24 @@ double wallSlipValueFraction(const Scene& s, const Grid& g) {
   return h / (h + 2.0 * s.wall_slip_length);
 }
 
+std::string wallSlipDictionary(const Scene& s, const Grid& g) {
+  return fmt::format("{{ type partialSlip; valueFraction uniform {}; value uniform (0 0 0); }}",
+                     num(wallSlipValueFraction(s, g)));
+}
+
 namespace {
 
-// The walls' velocity condition: noSlip, or partialSlip for a Navier slip length.
-std::string wallVelocityEntry(const Scene& s, const Grid& g) {
+// The walls' velocity condition: noSlip, or partialSlip for a Navier slip length. Where subsetMesh follows, the
+// walls start as noSlip and the runner sets partialSlip after it (wallSlipDictionary): subsetMesh extends a per-face
+// valueFraction list onto the faces it exposes with uninitialised values, NaN among them, which foamDictionary
+// cannot read back.
+std::string wallVelocityEntry(const Scene& s, const Grid& g, bool subset_follows) {
   if (s.wall_slip_length <= 0.0) return "        type            noSlip;";
+  if (subset_follows)
+    return fmt::format(
+        "        // Navier slip length {} m: partialSlip with valueFraction {}, set after subsetMesh\n"
+        "        type            noSlip;",
+        num(s.wall_slip_length), num(wallSlipValueFraction(s, g)));
   return fmt::format(
       "        // Navier slip length {} m\n"
       "        type            partialSlip;\n"
@@ -502,7 +515,8 @@ MeshPlan writeCase(const Scene& s, const fs::path& dir, const CaseOptions& optio
   using templates::fill;
 
   // 0/: uniform fields; setFields writes the initial water into alpha.water.
-  writeDict(dir, "0", "U", "volVectorField", fill(templates::kU, {{"WALL_U", wallVelocityEntry(s, g)}}));
+  writeDict(dir, "0", "U", "volVectorField",
+            fill(templates::kU, {{"WALL_U", wallVelocityEntry(s, g, plan.needsSubset())}}));
   writeDict(dir, "0", "p_rgh", "volScalarField", templates::kPRgh);
   writeDict(dir, "0", "alpha.water", "volScalarField", templates::kAlpha);
 

@@ -63,6 +63,8 @@ MeshPlan planMesh(const Scene& scene);
 // The walls' partialSlip valueFraction f = h / (h + 2b) for the scene's Navier slip length b (1 at b = 0, no slip).
 // The face value (1 - f) u_c of the cell at h/2 then equals b times the one-sided gradient (u_c - u_w) / (h/2).
 double wallSlipValueFraction(const Scene& scene, const Grid& grid);
+// The walls' partialSlip boundary dictionary for that valueFraction, as foamDictionary -set takes it.
+std::string wallSlipDictionary(const Scene& scene, const Grid& grid);
 
 struct CaseOptions {
   int processes = 1;  // decomposeParDict's numberOfSubdomains

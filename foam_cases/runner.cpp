@@ -235,12 +235,12 @@ std::vector<Stage> preStages(const Scene& scene, const MeshPlan& plan, int np) {
   if (plan.needsSubset()) {
     pre.push_back({"topoSet (staircase cells)", {"topoSet", "-dict", "system/topoSetDict.solid"}, "log.topoSet.solid"});
     pre.push_back({"subsetMesh", {"subsetMesh", kFluidSet, "-patch", kWallPatch, "-overwrite"}, "log.subsetMesh"});
-    // subsetMesh gives the wall faces it exposes (the staircase) a partialSlip valueFraction of 0 or of uninitialised
-    // memory: the scene's value again on every wall face.
+    // The walls were noSlip through subsetMesh (writeCase): now partialSlip on every wall face, the staircase's
+    // included.
     if (scene.wall_slip_length > 0.0)
       pre.push_back({"foamDictionary (wall slip)",
-                     {"foamDictionary", "0/U", "-entry", fmt::format("boundaryField/{}/valueFraction", kWallPatch),
-                      "-set", fmt::format("uniform {:.12g}", wallSlipValueFraction(scene, plan.grid))},
+                     {"foamDictionary", "0/U", "-entry", fmt::format("boundaryField/{}", kWallPatch), "-set",
+                      wallSlipDictionary(scene, plan.grid)},
                      "log.foamDictionary.slip"});
   }
   // A grid laid out turned (foam.grid_along) is turned back into the scene's frame before anything is placed in it.

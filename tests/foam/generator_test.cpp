@@ -1,5 +1,6 @@
 // The case generator without OpenFOAM: the mesh plan from the scene (cell counts, the staircase under the
 // slope) and the dictionaries it writes.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -150,21 +151,35 @@ TEST(FoamGenerator, InterIsoFoamCaseCountsIsoAdvectorsFlux) {
 }
 
 // A Navier slip length b becomes partialSlip with valueFraction h / (h + 2b): the face value (1 - f) u_c of the cell
-// at h/2 equals b times the one-sided gradient (u_c - u_w) / (h/2). No slip length: noSlip.
+// at h/2 equals b times the one-sided gradient (u_c - u_w) / (h/2). No slip length: noSlip. Where subsetMesh cuts a
+// staircase the walls stay noSlip through it and the runner sets the same partialSlip dictionary after it.
 TEST(FoamGenerator, WallSlipLengthBecomesPartialSlip) {
   const fs::path dir = foamtest::outputDir("generator_slip");
   fs::remove_all(dir);
   fs::create_directories(dir);
-  foam::writeCase(scene("runup.toml", {{"foam.cell", "0.01"}}), dir);
+  foam::writeCase(scene("dam_break.toml", {{"foam.cell", "0.01"}}), dir);
   std::string u = slurp(dir / "0/U");
   EXPECT_NE(u.find("type            noSlip;"), std::string::npos) << u;
   EXPECT_EQ(u.find("partialSlip"), std::string::npos) << u;
 
-  foam::writeCase(scene("runup.toml", {{"foam.cell", "0.01"}, {"physics.wall_slip_length", "0.0025"}}), dir);
+  const Scene tank = scene("dam_break.toml", {{"foam.cell", "0.01"}, {"physics.wall_slip_length", "0.0025"}});
+  const auto tank_plan = foam::writeCase(tank, dir);
+  ASSERT_FALSE(tank_plan.needsSubset());
   u = slurp(dir / "0/U");
   EXPECT_NE(u.find("type            partialSlip;"), std::string::npos) << u;
-  EXPECT_NE(u.find("valueFraction   uniform 0.666666"), std::string::npos) << u;  // 0.01 / (0.01 + 0.005)
+  const double f = foam::wallSlipValueFraction(tank, tank_plan.grid);
+  EXPECT_NEAR(f, 0.01 / (0.01 + 0.005), 0.002);  // the cells fit the box: h within 2 % of foam.cell
+  EXPECT_NE(u.find(fmt::format("valueFraction   uniform {:.12g};", f)), std::string::npos) << u;
   EXPECT_EQ(u.find("noSlip"), std::string::npos) << u;
+
+  const Scene runup = scene("runup.toml", {{"foam.cell", "0.01"}, {"physics.wall_slip_length", "0.0025"}});
+  const auto runup_plan = foam::writeCase(runup, dir);
+  ASSERT_TRUE(runup_plan.needsSubset());
+  u = slurp(dir / "0/U");
+  EXPECT_NE(u.find("type            noSlip;"), std::string::npos) << u;
+  EXPECT_NE(u.find("partialSlip with valueFraction 0.666666"), std::string::npos) << u;  // 0.01 / (0.01 + 0.005)
+  EXPECT_EQ(foam::wallSlipDictionary(runup, runup_plan.grid),
+            "{ type partialSlip; valueFraction uniform 0.666666666667; value uniform (0 0 0); }");
 }
 
 // foam.grid_along turns the grid so that the slope is a grid line: the bed cells above it have their faces on it,
