@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <utility>
 
 #include "compare/pressure_sensors.hpp"
 #include "foam_cases/templates.hpp"
@@ -481,9 +482,21 @@ double wallSlipValueFraction(const Scene& s, const Grid& g) {
   return h / (h + 2.0 * s.wall_slip_length);
 }
 
+namespace {
+
+// The walls' partialSlip entries for the scene's slip length, (keyword, value) in the order they are written.
+std::vector<std::pair<std::string, std::string>> wallSlipEntries(const Scene& s, const Grid& g) {
+  return {{"type", "partialSlip"},
+          {"valueFraction", "uniform " + num(wallSlipValueFraction(s, g))},
+          {"value", "uniform (0 0 0)"}};
+}
+
+}  // namespace
+
 std::string wallSlipDictionary(const Scene& s, const Grid& g) {
-  return fmt::format("{{ type partialSlip; valueFraction uniform {}; value uniform (0 0 0); }}",
-                     num(wallSlipValueFraction(s, g)));
+  std::string dictionary = "{";
+  for (const auto& [keyword, value] : wallSlipEntries(s, g)) dictionary += fmt::format(" {} {};", keyword, value);
+  return dictionary + " }";
 }
 
 namespace {
@@ -499,12 +512,10 @@ std::string wallVelocityEntry(const Scene& s, const Grid& g, bool subset_follows
         "        // Navier slip length {} m: partialSlip with valueFraction {}, set after subsetMesh\n"
         "        type            noSlip;",
         num(s.wall_slip_length), num(wallSlipValueFraction(s, g)));
-  return fmt::format(
-      "        // Navier slip length {} m\n"
-      "        type            partialSlip;\n"
-      "        valueFraction   uniform {};\n"
-      "        value           uniform (0 0 0);",
-      num(s.wall_slip_length), num(wallSlipValueFraction(s, g)));
+  std::string entry = fmt::format("        // Navier slip length {} m", num(s.wall_slip_length));
+  for (const auto& [keyword, value] : wallSlipEntries(s, g))
+    entry += fmt::format("\n        {:<16}{};", keyword, value);
+  return entry;
 }
 
 }  // namespace
