@@ -5,7 +5,8 @@
 # window, the raw signal's noise (RMS of raw minus filtered), the filtered peak, the first impact's |dT|, the RMS
 # against interFoam, and the wall time (with its ratio to the standard scheme's).
 # Usage: bench/schemes_impact.sh [OUTDIR] [THREADS] [L0] [FOAM_CELL]   (build first: scripts/setup.sh)
-#   defaults: out/bench_schemes_impact, nproc, H/40 = 0.015 m, 30 mm cells; ONLY="standard NAME ..." runs those variants
+#   defaults: out/bench_schemes_impact, nproc, H/40 = 0.015 m, 30 mm cells; ONLY="standard NAME ..." runs those variants;
+#   SETS="--set key=value ..." is added to every MPS run (e.g. a replica: --set mps.initial_jitter=1e-6 --set mps.jitter_seed=1)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/bench_schemes_impact}
@@ -15,7 +16,7 @@ cell=${4:-0.03}
 bin=build/app/mpsverify
 scene=scenes/dam_break_impact.toml
 foam_args=(--np 2)
-mps_args=()
+read -ra mps_args <<< "${SETS:-}"
 compare_args=(--snapshots 0)
 source bench/scheme_variants.sh
 
