@@ -65,7 +65,7 @@ for threads in (1, 2):
     N = np.array([runs[(n, threads)]["particles"] for n in sizes], float)
     t = np.array([runs[(n, threads)]["real_time"] for n in sizes], float)
     p, _ = np.polyfit(np.log(N), np.log(t), 1)
-    print("%d thread(s): step wall time ~ N^%.3f over N = %.3g .. %.3g (least squares, %d sizes); target N^1.15"
+    print("%d thread(s): step wall time ~ N^%.3f over N = %.3g .. %.3g (least squares, %d sizes)"
           % (threads, p, N.min(), N.max(), len(sizes)))
     if threads == 1:
         # On one thread the process CPU time is the step's own work, less disturbed by other load on the machine.
@@ -85,6 +85,6 @@ if parts:
         total = sum(one[k] for k in stage_keys)
         print("    L/%-4d %s" % (n, ", ".join("%s %.0f%%" % (k[2:], 100 * one[k] / total) for k in parts)))
 largest = sizes[-1]
-print("2-thread speed-up at the largest size (%d particles): %.2fx; target 1.6x"
+print("2-thread speed-up at the largest size (%d particles): %.2fx"
       % (runs[(largest, 1)]["particles"], runs[(largest, 1)]["real_time"] / runs[(largest, 2)]["real_time"]))
 PY
