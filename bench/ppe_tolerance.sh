@@ -38,7 +38,6 @@ for ((seed = 0; seed <= replicas; seed++)); do
     # shellcheck disable=SC2086
     OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" mps "$scene" --out "$dir" --force --quiet \
       "${end_set[@]}" --set "mps.pressure.tolerance=$tol" "${jitter[@]}" ${SETS:-} > /dev/null
-    "$bin" metrics --scene "$scene" --run "$dir" > "$dir/metrics.json"
     # shellcheck disable=SC2086
     "$bin" compare --scene "$scene" "${end_set[@]}" ${SETS:-} --mps "$dir" --foam "$foam" --out "$dir/report" \
       --force > "$dir/compare.log" 2>&1 || true  # a failed verdict still writes metrics.json
@@ -55,11 +54,12 @@ def read(tol, seed):
     """run.json and the verdict quantities {label: value} of one run."""
     d = os.path.join(out, "tol%s_s%d" % (tol, seed))
     run = json.load(open(d + "/run.json"))
+    report = json.load(open(d + "/report/metrics.json"))
     values = {}
-    arrival = json.load(open(d + "/metrics.json")).get("front_arrival")
+    arrival = (report.get("front_arrival") or {}).get("mps")  # against the scene's experiment, where it has one
     if arrival:
         values["arrival dT vs experiment (signed mean)"] = arrival["mean"]
-    for m in json.load(open(d + "/report/metrics.json"))["metrics"]:
+    for m in report["metrics"]:
         if m["code"].startswith("mps") and isinstance(m.get("value"), (int, float)):
             values[" ".join(x for x in (m["name"], m["code"], m.get("probe", "")) if x)] = m["value"]
     return run, values
