@@ -18,6 +18,9 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Floating-point arithmetic as written, never fused into multiply-adds: the code paths chosen by the processor
+# (the neighbour search's AVX-512 test) then give the same bits as the portable ones.
+add_compile_options(-ffp-contract=off)
 option(MPSV_WERROR "Treat compiler warnings as errors (CI's build)" OFF)
 if(MPSV_WERROR)
   add_compile_options(-Werror)

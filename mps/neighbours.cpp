@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace mpsv::mps {
 namespace {
@@ -15,8 +19,8 @@ struct CellGrid {
   double x0 = 0, y0 = 0, h = 1;
   int nx = 1, ny = 1;
   std::vector<int> cell_start;  // particles of cell c: order[cell_start[c] .. cell_start[c+1])
-  std::vector<int> order;
-  std::vector<double> x, y;  // positions of order[k]
+  std::vector<int> order, position;  // order[position[i]] = i
+  std::vector<double> x, y;          // positions of order[k]
 
   int cellX(double px) const { return std::clamp(static_cast<int>((px - x0) / h), 0, nx - 1); }
   int cellY(double py) const { return std::clamp(static_cast<int>((py - y0) / h), 0, ny - 1); }
@@ -40,12 +44,14 @@ struct CellGrid {
     }
     for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
     order.resize(n);
+    position.resize(n);
     x.resize(n);
     y.resize(n);
     std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
       const int k = fill[cell_of[i]]++;
       order[k] = static_cast<int>(i);
+      position[i] = k;
       x[k] = p.x[i];
       y[k] = p.y[i];
     }
@@ -61,21 +67,69 @@ struct CellGrid {
   }
 };
 
-// How many of the points k in [begin, end) lie closer than sqrt(c2) to (xi, yi), and how many closer than
-// sqrt(near2); a plain loop that vectorises.
-void countWithin(const double* __restrict x, const double* __restrict y, int begin, int end, double xi, double yi,
-                 double c2, double near2, int& count, int& near) {
-  // Counted in doubles, exact far beyond any row's length: the comparison masks add as doubles in vector registers.
-  double all = 0.0, close = 0.0;
-#pragma omp simd reduction(+ : all, close)
+// The kept candidates of one run [begin, end) of the sorted points, those closer than sqrt(c2) to (xi, yi) other
+// than the point `self`, appended in run order to `near` (closer than sqrt(near2)) or `far` (the rest), whose counts
+// advance. Each may write up to kRunSlack slots past its new end.
+constexpr int kRunSlack = 8;
+struct RunTest {
+  const double* x;
+  const double* y;
+  double xi, yi, c2, near2;
+  int self;
+};
+
+// Every candidate is written to both lists' next slots and kept in one by advancing its count: no branch on the
+// distance, which mispredicts in a disordered flow where many candidates lie near the cutoff.
+void keepScalar(const RunTest& t, int begin, int end, int* near, int& near_count, int* far, int& far_count) {
   for (int k = begin; k < end; ++k) {
-    const double dx = x[k] - xi, dy = y[k] - yi;
+    const double dx = t.x[k] - t.xi, dy = t.y[k] - t.yi;
     const double r2 = dx * dx + dy * dy;
-    all += r2 < c2 ? 1.0 : 0.0;
-    close += r2 < near2 ? 1.0 : 0.0;
+    const bool kept = (r2 < t.c2) & (k != t.self);
+    const bool close = r2 < t.near2;
+    near[near_count] = k;
+    far[far_count] = k;
+    near_count += kept & close;
+    far_count += kept & !close;
   }
-  count += static_cast<int>(all);
-  near += static_cast<int>(close);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MPSV_HAVE_AVX512_SEARCH 1
+// The same test, eight candidates at a time: the distances and comparisons of keepScalar in the same operations
+// (no fused multiply-add: -ffp-contract=off), so the kept set is bit for bit the scalar one; the kept positions
+// packed by a compress into a register and stored whole (a compress straight to memory is slow on some processors).
+__attribute__((target("avx512f,avx512vl"))) void keepAvx512(const RunTest& t, int begin, int end, int* near,
+                                                            int& near_count, int* far, int& far_count) {
+  const __m512d xi = _mm512_set1_pd(t.xi), yi = _mm512_set1_pd(t.yi);
+  const __m512d c2 = _mm512_set1_pd(t.c2), near2 = _mm512_set1_pd(t.near2);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), self = _mm256_set1_epi32(t.self);
+  for (int k = begin; k < end; k += 8) {
+    const __mmask8 valid = static_cast<__mmask8>(end - k >= 8 ? 0xFF : (1u << (end - k)) - 1u);
+    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, t.x + k), xi);
+    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, t.y + k), yi);
+    const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k), lanes);
+    const __mmask8 kept = _mm512_mask_cmp_pd_mask(valid, r2, c2, _CMP_LT_OQ) &
+                          static_cast<__mmask8>(~_mm256_cmpeq_epi32_mask(index, self));
+    const __mmask8 close = _mm512_cmp_pd_mask(r2, near2, _CMP_LT_OQ);
+    const __mmask8 kept_near = kept & close, kept_far = kept & static_cast<__mmask8>(~close);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(near + near_count), _mm256_maskz_compress_epi32(kept_near, index));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(far + far_count), _mm256_maskz_compress_epi32(kept_far, index));
+    near_count += __builtin_popcount(kept_near);
+    far_count += __builtin_popcount(kept_far);
+  }
+}
+#endif
+
+using KeepRun = void (*)(const RunTest&, int, int, int*, int&, int*, int&);
+
+KeepRun candidateTest(NeighbourSearch search) {
+#ifdef MPSV_HAVE_AVX512_SEARCH
+  if (search != NeighbourSearch::Scalar && neighbourSearchHasAvx512()) return keepAvx512;
+#endif
+  if (search == NeighbourSearch::Avx512)
+    throw std::runtime_error("the neighbour search's AVX-512 candidate test needs a processor with AVX-512");
+  return keepScalar;
 }
 
 // The pair's geometry from the current positions: x_j - x_i and its length.
@@ -104,7 +158,17 @@ Neighbour* findPair(NeighbourList& list, int i, int m) {
 
 }  // namespace
 
-void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, double near_radius, double skin) {
+bool neighbourSearchHasAvx512() {
+#ifdef MPSV_HAVE_AVX512_SEARCH
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return has;
+#else
+  return false;
+#endif
+}
+
+void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, double near_radius, double skin,
+                     NeighbourSearch search) {
   const std::size_t n = p.size();
   out.cutoff = cutoff;
   out.near_radius = std::max(near_radius, 0.0);
@@ -119,22 +183,51 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   CellGrid grid;
   grid.build(p, cutoff);
   const double c2 = cutoff * cutoff, near2 = near_cutoff * near_cutoff;
-  const int self_near = near_cutoff > 0.0 ? 1 : 0;  // the particle itself, at distance 0
   const auto ni = static_cast<long>(n);
+  const long chunks = (ni + kParticleChunk - 1) / kParticleChunk;
+  // The sorted positions of the pairs each chunk of rows keeps, row after row, one list per part: the distances
+  // are tested once, and the pairs written once the rows' offsets are known.
+  std::vector<std::vector<int>>& near_found = out.found_near;
+  std::vector<std::vector<int>>& far_found = out.found_far;
+  near_found.resize(static_cast<std::size_t>(chunks));
+  far_found.resize(static_cast<std::size_t>(chunks));
 
-  // Pass 1: count; pass 2: fill. Both parallel, no atomics.
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long il = 0; il < ni; ++il) {
-    const auto i = static_cast<std::size_t>(il);
-    if (p.kind[i] == Kind::Dummy) continue;
-    const double xi = p.x[i], yi = p.y[i];
-    int count = 0, near = 0;
-    grid.forEachRun(xi, yi, [&](int begin, int end) {
-      countWithin(grid.x.data(), grid.y.data(), begin, end, xi, yi, c2, near2, count, near);
-    });
-    const int near_pairs = std::max(0, near - self_near);
-    out.near_start[i + 1] = near_pairs;
-    out.far_start[i + 1] = std::max(0, count - 1) - near_pairs;
+  // Pass 1: test the candidates and count each row's pairs; pass 2: write them. Both parallel, no atomics.
+  const KeepRun keep = candidateTest(search);
+#pragma omp parallel
+  {
+    std::vector<int> near_row, far_row;      // the kept candidates of one row
+    std::vector<int> near_chunk, far_chunk;  // those of the chunk's rows
+#pragma omp for schedule(dynamic, 1)
+    for (long c = 0; c < chunks; ++c) {
+      // Filled in this thread's own vectors and swapped in whole: the chunks' vectors sit side by side, and
+      // growing them in place from two threads would share their cache lines at every row.
+      near_chunk.swap(near_found[c]);
+      far_chunk.swap(far_found[c]);
+      near_chunk.clear();
+      far_chunk.clear();
+      for (long il = c * kParticleChunk; il < std::min(ni, (c + 1) * kParticleChunk); ++il) {
+        const auto i = static_cast<std::size_t>(il);
+        if (p.kind[i] == Kind::Dummy) continue;  // no row of its own
+        const RunTest test{grid.x.data(), grid.y.data(), p.x[i], p.y[i], c2, near2, grid.position[i]};
+        int candidates = 0;
+        grid.forEachRun(test.xi, test.yi, [&](int begin, int end) { candidates += end - begin; });
+        if (static_cast<int>(near_row.size()) < candidates + kRunSlack) {
+          near_row.resize(candidates + kRunSlack);
+          far_row.resize(candidates + kRunSlack);
+        }
+        int near_count = 0, far_count = 0;
+        grid.forEachRun(test.xi, test.yi, [&](int begin, int end) {
+          keep(test, begin, end, near_row.data(), near_count, far_row.data(), far_count);
+        });
+        near_chunk.insert(near_chunk.end(), near_row.begin(), near_row.begin() + near_count);
+        far_chunk.insert(far_chunk.end(), far_row.begin(), far_row.begin() + far_count);
+        out.near_start[i + 1] = near_count;
+        out.far_start[i + 1] = far_count;
+      }
+      near_chunk.swap(near_found[c]);
+      far_chunk.swap(far_found[c]);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     out.near_start[i + 1] += out.near_start[i];
@@ -142,46 +235,23 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   }
   out.near.resize(static_cast<std::size_t>(out.near_start[n]));
   out.far.resize(static_cast<std::size_t>(out.far_start[n]));
-#pragma omp parallel
-  {
-    // The kept candidates of one row in candidate order, each as its sorted position with the near part's flag in
-    // the lowest bit: every candidate's slot is written and the end advanced only for a kept one, so the distance
-    // test takes no branch (in a disordered flow many candidates lie near the cutoff, and a branch on them
-    // mispredicts). The pairs then go to both parts' next slots, each advanced by its flag; a part's slot past its
-    // row's end is not written, since it belongs to the next row.
-    std::vector<int> kept;
-#pragma omp for schedule(dynamic, kParticleChunk)
-    for (long il = 0; il < ni; ++il) {
-      const auto i = static_cast<std::size_t>(il);
-      if (p.kind[i] == Kind::Dummy) continue;
+  // Pass 2: each chunk's rows are contiguous in both parts, and its found pairs fill them in order.
+  auto fill = [&](long rows_begin, long rows_end, const std::vector<int>& found, const std::vector<int>& start,
+                  std::vector<Neighbour>& pairs) {
+    const int* k = found.data();
+    for (long i = rows_begin; i < rows_end; ++i) {
       const double xi = p.x[i], yi = p.y[i];
-      int candidates = 0;
-      grid.forEachRun(xi, yi, [&](int begin, int end) { candidates += end - begin; });
-      if (static_cast<int>(kept.size()) < candidates) kept.resize(candidates);
-      int count = 0;
-      grid.forEachRun(xi, yi, [&](int begin, int end) {
-        for (int k = begin; k < end; ++k) {
-          const double dx = grid.x[k] - xi, dy = grid.y[k] - yi;
-          const double r2 = dx * dx + dy * dy;
-          kept[count] = 2 * k + (r2 < near2);
-          count += (r2 < c2) & (grid.order[k] != static_cast<int>(i));
-        }
-      });
-      Neighbour* near_next = out.near.data() + out.near_start[i];
-      Neighbour* const near_end = out.near.data() + out.near_start[i + 1];
-      Neighbour* far_next = out.far.data() + out.far_start[i];
-      Neighbour* const far_end = out.far.data() + out.far_start[i + 1];
-      for (int q = 0; q < count; ++q) {
-        const int k = kept[q] >> 1;
-        const bool near = kept[q] & 1;
-        const double dx = grid.x[k] - xi, dy = grid.y[k] - yi;
-        const Neighbour nb{grid.order[k], dx, dy, std::sqrt(dx * dx + dy * dy)};
-        if (near_next != near_end) *near_next = nb;
-        if (far_next != far_end) *far_next = nb;
-        near_next += near;
-        far_next += !near;
+      for (int q = start[i]; q < start[i + 1]; ++q, ++k) {
+        const double dx = grid.x[*k] - xi, dy = grid.y[*k] - yi;
+        pairs[q] = Neighbour{grid.order[*k], dx, dy, std::sqrt(dx * dx + dy * dy)};
       }
     }
+  };
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long c = 0; c < chunks; ++c) {
+    const long rows_begin = c * kParticleChunk, rows_end = std::min(ni, rows_begin + kParticleChunk);
+    fill(rows_begin, rows_end, near_found[c], out.near_start, out.near);
+    fill(rows_begin, rows_end, far_found[c], out.far_start, out.far);
   }
 }
 

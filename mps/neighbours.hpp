@@ -85,13 +85,21 @@ struct NeighbourList {
     return static_cast<std::size_t>(near_start[i + 1] - near_start[i] + far_start[i + 1] - far_start[i]);
   }
   std::size_t pairCount() const { return near.size() + far.size(); }
+  // The search's work space, kept so that a rebuild allocates nothing (fresh pages cost a fault each, and the
+  // faults of two threads queue on one lock): the sorted positions of the pairs found by each chunk of rows.
+  std::vector<std::vector<int>> found_near, found_far;
 };
+
+// How the search tests its candidates: Best takes AVX-512 where the processor has it, else the scalar loop; both
+// give the same list bit for bit (tests/unit/neighbours_test.cpp).
+enum class NeighbourSearch { Best, Scalar, Avx512 };
+bool neighbourSearchHasAvx512();
 
 // Neighbours within `cutoff` of every particle, those within near_radius + skin in the near part of each row (none
 // when near_radius is 0); `skin` is what the caller's rebuild rule allows the pairs to close by. Dummy particles get no
 // list of their own (they appear only as neighbours of others): nothing is computed at a dummy particle.
 void buildNeighbours(const Particles& particles, double cutoff, NeighbourList& out, double near_radius = 0.0,
-                     double skin = 0.0);
+                     double skin = 0.0, NeighbourSearch search = NeighbourSearch::Best);
 
 // Same pairs, geometry recomputed from the current positions (after a small displacement such as a collision).
 void refreshGeometry(const Particles& particles, NeighbourList& list);

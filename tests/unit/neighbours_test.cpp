@@ -132,3 +132,29 @@ TEST(Neighbours, OrderWithinEachPartIsTheSearchOrder) {
     EXPECT_EQ(split_order, near) << i;
   }
 }
+
+TEST(Neighbours, VectorisedCandidateTestGivesTheScalarListBitForBit) {
+  if (!neighbourSearchHasAvx512()) GTEST_SKIP() << "this processor has no AVX-512";
+  // Runs of every length modulo 8, points on the cutoff and near cutoffs, coincident points, dummies among them.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 0.3);
+  Particles p;
+  for (int k = 0; k < 2000; ++k) p.add(k < 150 ? Kind::Dummy : Kind::Fluid, u(rng), u(rng), 1000.0, 0);
+  p.add(Kind::Fluid, 0.1, 0.1, 1000.0, 0);
+  p.add(Kind::Fluid, 0.131, 0.1, 1000.0, 0);  // exactly at the cutoff of the one before
+  p.add(Kind::Fluid, 0.121, 0.1, 1000.0, 0);  // exactly at its near cutoff
+  p.add(Kind::Fluid, 0.121, 0.1, 1000.0, 0);
+  NeighbourList vectorised, scalar;
+  buildNeighbours(p, 0.031, vectorised, 0.019, 0.002, NeighbourSearch::Avx512);
+  buildNeighbours(p, 0.031, scalar, 0.019, 0.002, NeighbourSearch::Scalar);
+  ASSERT_EQ(vectorised.near_start, scalar.near_start);
+  ASSERT_EQ(vectorised.far_start, scalar.far_start);
+  auto same = [](const std::vector<Neighbour>& a, const std::vector<Neighbour>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Neighbour& x, const Neighbour& y) {
+      return x.j == y.j && x.dx == y.dx && x.dy == y.dy && x.r == y.r;
+    });
+  };
+  EXPECT_TRUE(same(vectorised.near, scalar.near));
+  EXPECT_TRUE(same(vectorised.far, scalar.far));
+  EXPECT_GT(vectorised.pairCount(), 50000u);
+}
