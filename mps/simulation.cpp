@@ -370,8 +370,8 @@ std::string Simulation::explain() const {
   out += "); the interval to the next output time in equal steps of at most that (no short remainder step)\n";
   out += fmt::format(
       "neighbour search: cell list with a {:.3g} l0 skin (rebuilt when a particle has moved half of "
-      "it), used ",
-      skin_ / scene_.mps.l0);
+      "it; candidates tested {}), used ",
+      skin_ / scene_.mps.l0, neighbourSearchHasAvx512() ? "eight at a time with AVX-512" : "one at a time");
   out += neighbours_at_start_ ? "at x^n and at x*\n" : (needs_predicted_state_ ? "at x*\n" : "nowhere\n");
   out += "step:\n";
   int k = 1;
