@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
+
+#include <omp.h>
 
 namespace mpsv::mps {
 namespace {
@@ -18,7 +21,7 @@ namespace {
 struct CellGrid {
   double x0 = 0, y0 = 0, h = 1;
   int nx = 1, ny = 1;
-  std::vector<int> cell_start;  // particles of cell c: order[cell_start[c] .. cell_start[c+1])
+  std::vector<int> cell_start;       // particles of cell c: order[cell_start[c] .. cell_start[c+1])
   std::vector<int> order, position;  // order[position[i]] = i
   std::vector<double> x, y;          // positions of order[k]
 
@@ -139,12 +142,44 @@ void setGeometry(Neighbour& nb, const Particles& p, long i) {
   nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
 }
 
+// The rows' estimated work before each boundary of the chunks of kParticleChunk rows (chunks + 1 sums): a fluid
+// row 1, a wall row 0.5 (the fluid on one side only), a dummy none (no row).
+std::vector<double> chunkWork(const Particles& p, long chunks) {
+  const auto n = static_cast<long>(p.size());
+  std::vector<double> work(static_cast<std::size_t>(chunks) + 1, 0.0);
+  for (long c = 0; c < chunks; ++c) {
+    double sum = 0.0;
+    for (long i = c * kParticleChunk; i < std::min(n, (c + 1) * kParticleChunk); ++i)
+      sum += p.kind[i] == Kind::Dummy ? 0.0 : (p.kind[i] == Kind::Fluid ? 1.0 : 0.5);
+    work[c + 1] = work[c] + sum;
+  }
+  return work;
+}
+
+// The chunks [first, last) that the calling thread of the team takes in the search and in the refresh: contiguous
+// runs of equal estimated work, the same in every pass, so that each thread finds in its cache the rows it wrote
+// (with a dynamic schedule the rows move between the cores' caches from pass to pass; docs/results.md).
+std::pair<long, long> chunksOfThisThread(const std::vector<double>& work) {
+  const int t = omp_get_thread_num(), team = omp_get_num_threads();
+  const long chunks = static_cast<long>(work.size()) - 1;
+  auto boundary = [&](int k) {
+    if (k == 0) return 0L;
+    if (k == team) return chunks;
+    return static_cast<long>(std::lower_bound(work.begin(), work.end(), work.back() * k / team) - work.begin());
+  };
+  return {boundary(t), boundary(t + 1)};
+}
+
 // Every pair of one part (near or far) of every row, from the current positions.
-void refreshPart(const Particles& p, const std::vector<int>& start, std::vector<Neighbour>& pairs) {
+void refreshPart(const Particles& p, const std::vector<int>& start, std::vector<Neighbour>& pairs,
+                 const std::vector<double>& work) {
   const auto n = static_cast<long>(start.size()) - 1;
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long i = 0; i < n; ++i)
-    for (int k = start[i]; k < start[i + 1]; ++k) setGeometry(pairs[k], p, i);
+#pragma omp parallel
+  {
+    const auto [first, last] = chunksOfThisThread(work);
+    for (long i = first * kParticleChunk; i < std::min(n, last * kParticleChunk); ++i)
+      for (int k = start[i]; k < start[i + 1]; ++k) setGeometry(pairs[k], p, i);
+  }
 }
 
 // The pair (i, m) in row i, in either part; null if absent (a dummy i has no row).
@@ -194,12 +229,13 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
 
   // Pass 1: test the candidates and count each row's pairs; pass 2: write them. Both parallel, no atomics.
   const KeepRun keep = candidateTest(search);
+  const std::vector<double> work = chunkWork(p, chunks);
 #pragma omp parallel
   {
     std::vector<int> near_row, far_row;      // the kept candidates of one row
     std::vector<int> near_chunk, far_chunk;  // those of the chunk's rows
-#pragma omp for schedule(dynamic, 1)
-    for (long c = 0; c < chunks; ++c) {
+    const auto [first, last] = chunksOfThisThread(work);
+    for (long c = first; c < last; ++c) {
       // Filled in this thread's own vectors and swapped in whole: the chunks' vectors sit side by side, and
       // growing them in place from two threads would share their cache lines at every row.
       near_chunk.swap(near_found[c]);
@@ -247,17 +283,21 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
       }
     }
   };
-#pragma omp parallel for schedule(dynamic, 1)
-  for (long c = 0; c < chunks; ++c) {
-    const long rows_begin = c * kParticleChunk, rows_end = std::min(ni, rows_begin + kParticleChunk);
-    fill(rows_begin, rows_end, near_found[c], out.near_start, out.near);
-    fill(rows_begin, rows_end, far_found[c], out.far_start, out.far);
+#pragma omp parallel
+  {
+    const auto [first, last] = chunksOfThisThread(work);
+    for (long c = first; c < last; ++c) {
+      const long rows_begin = c * kParticleChunk, rows_end = std::min(ni, rows_begin + kParticleChunk);
+      fill(rows_begin, rows_end, near_found[c], out.near_start, out.near);
+      fill(rows_begin, rows_end, far_found[c], out.far_start, out.far);
+    }
   }
 }
 
 void refreshGeometry(const Particles& p, NeighbourList& list) {
-  refreshPart(p, list.near_start, list.near);
-  refreshPart(p, list.far_start, list.far);
+  const std::vector<double> work = chunkWork(p, (static_cast<long>(list.rows()) + kParticleChunk - 1) / kParticleChunk);
+  refreshPart(p, list.near_start, list.near, work);
+  refreshPart(p, list.far_start, list.far, work);
 }
 
 void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vector<int>& moved) {
