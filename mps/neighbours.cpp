@@ -236,8 +236,8 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
     std::vector<int> near_chunk, far_chunk;  // those of the chunk's rows
     const auto [first, last] = chunksOfThisThread(work);
     for (long c = first; c < last; ++c) {
-      // Filled in this thread's own vectors and swapped in whole: the chunks' vectors sit side by side, and
-      // growing them in place from two threads would share their cache lines at every row.
+      // Filled in this thread's own vectors and swapped in whole: the chunks' vectors sit side by side, and where
+      // two threads' runs of chunks meet, growing them in place would write one cache line from both at every row.
       near_chunk.swap(near_found[c]);
       far_chunk.swap(far_found[c]);
       near_chunk.clear();

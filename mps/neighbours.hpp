@@ -85,8 +85,8 @@ struct NeighbourList {
     return static_cast<std::size_t>(near_start[i + 1] - near_start[i] + far_start[i + 1] - far_start[i]);
   }
   std::size_t pairCount() const { return near.size() + far.size(); }
-  // The search's work space, kept so that a rebuild allocates nothing (fresh pages cost a fault each, and the
-  // faults of two threads queue on one lock): the sorted positions of the pairs found by each chunk of rows.
+  // The search's work space, kept so that a rebuild reuses its capacity instead of growing it again: the sorted
+  // positions of the pairs found by each chunk of rows.
   std::vector<std::vector<int>> found_near, found_far;
 };
 
