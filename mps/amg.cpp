@@ -429,6 +429,19 @@ void SmoothedAggregationAmg::setFineSmoother(const CsrView& a) {
   }
   const double omega = options_.smoother_weight / bound;
   for (long r = 0; r < rows; ++r) top.omega_over_diag[r] = omega / fine_lumped_[r];
+  fine_near_.rows = rows;
+  fine_near_.cols = a.cols;
+  fine_near_.outer.resize(rows + 1);
+  fine_near_.outer[0] = 0;
+  for (long r = 0; r < rows; ++r) fine_near_.outer[r + 1] = fine_near_.outer[r] + (a.weak_first[r] - a.outer[r]);
+  fine_near_.inner.resize(fine_near_.outer[rows]);
+  fine_near_.value.resize(fine_near_.outer[rows]);
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    const int count = a.weak_first[r] - a.outer[r];
+    std::copy_n(a.inner + a.outer[r], count, fine_near_.inner.begin() + fine_near_.outer[r]);
+    std::copy_n(a.value + a.outer[r], count, fine_near_.value.begin() + fine_near_.outer[r]);
+  }
 }
 
 void SmoothedAggregationAmg::sizeWorkspace() {
@@ -457,14 +470,17 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
   const int* inner = a.inner;
   const double* value = a.value;
   if (x.size() != n) team::once(run, [&] { x.resize(n); });  // the same branch in every thread
-  // The smoother's matrix: A, or on a lumping finest level the rows up to their weak couplings plus the lumped
-  // diagonal (setFineSmoother); `lumping` is a compile-time flag, so that the full rows' loops stay as they were.
+  // The smoother's matrix: A, or on a lumping finest level the couplings before each row's weak ones (their copy,
+  // fine_near_) plus the lumped diagonal (setFineSmoother); `lumping` is a compile-time flag, so that the full rows'
+  // loops stay as they were.
   const double* lumped_diag = fine_lumped_.data();
   auto smooth = [&](auto lumping) {
     constexpr bool kLumped = decltype(lumping)::value;
-    const int* row_end = kLumped ? a.weak_first : outer + 1;
+    const int* row_outer = kLumped ? fine_near_.outer.data() : outer;
+    const int* row_inner = kLumped ? fine_near_.inner.data() : inner;
+    const double* row_value = kLumped ? fine_near_.value.data() : value;
     auto smootherRow = [&](long i, auto&& term) {
-      const double s = rowSum(outer[i], row_end[i], [&](int p) { return value[p] * term(inner[p]); });
+      const double s = rowSum(row_outer[i], row_outer[i + 1], [&](int p) { return row_value[p] * term(row_inner[p]); });
       if constexpr (kLumped) return s + lumped_diag[i] * term(static_cast<int>(i));
       return s;
     };

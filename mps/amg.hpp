@@ -93,6 +93,9 @@ class SmoothedAggregationAmg : public Preconditioner {
   AmgOptions options_;
   CsrView fine_;               // the matrix of the last setup, not copied
   std::vector<double> fine_lumped_;  // per row of fine_: its diagonal plus its weak couplings (empty: no lumping)
+  // Where the smoother lumps: each row's other couplings, copied out of fine_ into rows of their own, so that a
+  // sweep streams them alone rather than a third of every row of fine_.
+  CsrMatrix fine_near_;
   std::vector<Level> levels_;  // all but the coarsest
   Eigen::SparseMatrix<double> coarsest_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_solver_;
