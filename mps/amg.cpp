@@ -484,13 +484,10 @@ void SmoothedAggregationAmg::cycle(std::size_t l, const Eigen::VectorXd& b, Eige
       if constexpr (kLumped) return s + lumped_diag[i] * term(static_cast<int>(i));
       return s;
     };
-    // The first sweep from x = 0 (x = w b) and the residual b - A x after it, reading w b on the fly: one loop for
-    // what would otherwise take two, with the operations and their order of the plain sweeps.
-    team::forEach(run, n, [&](long i) {
-      const double awb = smootherRow(i, [&](int j) { return w[j] * b[j]; });
-      x[i] = w[i] * b[i];
-      level.residual[i] = b[i] - awb;
-    });
+    // The first sweep from x = 0 (x = w b) and the residual b - A x after it, with the operations and their order
+    // of the plain sweeps; w b goes to x first, so that a row gathers one vector, not two.
+    team::forEach(run, n, [&](long i) { x[i] = w[i] * b[i]; });
+    team::forEach(run, n, [&](long i) { level.residual[i] = b[i] - smootherRow(i, [&](int j) { return x[j]; }); });
     // Jacobi sweep x <- x + w (b - A x), out of place.
     auto sweep = [&] {
       team::forEach(
