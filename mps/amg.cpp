@@ -126,6 +126,11 @@ CsrMatrix productOf(const CsrView& a, const CsrView& b) {
 Eigen::VectorXd diagonalOf(const CsrView& a) {
   Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows);
   const long rows = a.rows;
+  if (a.weak_first != nullptr) {  // a row with weak couplings ends in its diagonal (CsrView::weak_first)
+#pragma omp parallel for schedule(static)
+    for (long r = 0; r < rows; ++r) d[r] = a.value[a.outer[r + 1] - 1];
+    return d;
+  }
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < rows; ++r)
     for (int p = a.outer[r]; p < a.outer[r + 1]; ++p)
