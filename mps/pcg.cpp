@@ -15,15 +15,21 @@ constexpr Eigen::Index kChunk = 256;
 
 long chunksOf(Eigen::Index n) { return static_cast<long>((n + kChunk - 1) / kChunk); }
 
+// One thread's handle on the team's sums: the shared parts and the thread's own turn between their buffers.
+struct Sums {
+  team::SumParts& parts;
+  int turn = 0;
+};
+
 // Sum of per_row(i) over [0, n) in fixed chunks (team::sum).
 template <class PerRange>
-double sumOverChunks(Eigen::Index n, std::vector<double>& partial, PerRange&& per_range) {
-  return team::sum(chunksOf(n), partial,
+double sumOverChunks(Eigen::Index n, Sums& sums, PerRange&& per_range) {
+  return team::sum(chunksOf(n), sums.parts, sums.turn,
                    [&](long c) { return per_range(c * kChunk, std::min<Eigen::Index>(n, (c + 1) * kChunk)); });
 }
 
-double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<double>& partial) {
-  return sumOverChunks(u.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
+double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Sums& sums) {
+  return sumOverChunks(u.size(), sums, [&](Eigen::Index begin, Eigen::Index end) {
     double s = 0.0;
     for (Eigen::Index i = begin; i < end; ++i) s += u[i] * v[i];
     return s;
@@ -31,8 +37,8 @@ double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v, std::vector<doubl
 }
 
 // q = A p and the dot product p.q in one loop.
-double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& q, std::vector<double>& partial) {
-  return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
+double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& q, Sums& sums) {
+  return sumOverChunks(p.size(), sums, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
     for (Eigen::Index r = begin; r < end; ++r) {
       const double s = a.rowTimes(r, p.data());
@@ -45,8 +51,8 @@ double multiplyDot(const CsrView& a, const Eigen::VectorXd& p, Eigen::VectorXd& 
 
 // x += alpha p, r -= alpha q and the new r.r in one loop.
 double updateAndNorm(double alpha, const Eigen::VectorXd& p, const Eigen::VectorXd& q, Eigen::VectorXd& x,
-                     Eigen::VectorXd& r, std::vector<double>& partial) {
-  return sumOverChunks(p.size(), partial, [&](Eigen::Index begin, Eigen::Index end) {
+                     Eigen::VectorXd& r, Sums& sums) {
+  return sumOverChunks(p.size(), sums, [&](Eigen::Index begin, Eigen::Index end) {
     double d = 0.0;
     for (Eigen::Index i = begin; i < end; ++i) {
       x[i] += alpha * p[i];
@@ -63,13 +69,14 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
                                          Eigen::VectorXd& x, double tolerance, int max_iterations) {
   CgResult result;
   const Eigen::Index n = b.size();
-  std::vector<double> partial(chunksOf(n));
+  team::SumParts parts(chunksOf(n));
   Eigen::VectorXd r(n), z(n), p(n), q(n);
   // One team for the whole solve (mps/team.hpp). The scalars are private: every thread computes the same ones from
   // the same sums, so all take the same branches.
 #pragma omp parallel
   {
-    const double b_norm2 = dot(b, b, partial);
+    Sums sums{parts};
+    const double b_norm2 = dot(b, b, sums);
     const double threshold2 = tolerance * tolerance * b_norm2;
     double r_norm2 = 0.0;
     int it = 0;
@@ -77,18 +84,18 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
       team::forEach(n, [&](long i) { x[i] = 0.0; });
     } else {
       team::forEach(n, [&](long i) { r[i] = b[i] - a.rowTimes(i, x.data()); });  // r = b - A x
-      r_norm2 = dot(r, r, partial);
+      r_norm2 = dot(r, r, sums);
       if (r_norm2 > threshold2) {
         m.apply(r, z);
         team::forEach(n, [&](long i) { p[i] = z[i]; });
-        double rz = dot(r, z, partial);
+        double rz = dot(r, z, sums);
         while (it < max_iterations) {
-          const double alpha = rz / multiplyDot(a, p, q, partial);
+          const double alpha = rz / multiplyDot(a, p, q, sums);
           ++it;
-          r_norm2 = updateAndNorm(alpha, p, q, x, r, partial);
+          r_norm2 = updateAndNorm(alpha, p, q, x, r, sums);
           if (!std::isfinite(r_norm2) || r_norm2 <= threshold2) break;
           m.apply(r, z);
-          const double rz_new = dot(r, z, partial);
+          const double rz_new = dot(r, z, sums);
           const double beta = rz_new / rz;
           rz = rz_new;
           team::forEach(n, [&](long i) { p[i] = z[i] + beta * p[i]; });

@@ -48,16 +48,25 @@ void once(Run run, Body&& body) {
     body();
 }
 
+// The work space of sum(): two buffers of parts, taken in turn. A thread reads a sum's parts after the barrier that
+// ends their loop; by the time any thread writes that buffer again, two sums later, every thread has reached the
+// barrier of the sum in between, and so has read them. No further barrier is needed to keep them.
+struct SumParts {
+  explicit SumParts(long chunks) : buffer{std::vector<double>(chunks), std::vector<double>(chunks)} {}
+  std::vector<double> buffer[2];
+};
+
 // The sum of chunk_sum(c) over the chunks c in [0, chunks), added in chunk order, so that every thread returns the
-// same value whatever the team: the parts go to `partial` (at least `chunks` long), each thread adds them, and a
-// barrier keeps `partial` until every thread has.
+// same value whatever the team. `turn` is the calling thread's own (0 before its first sum): every thread makes the
+// same sums in the same order, so all take the same buffer.
 template <class ChunkSum>
-double sum(long chunks, std::vector<double>& partial, ChunkSum&& chunk_sum) {
+double sum(long chunks, SumParts& parts, int& turn, ChunkSum&& chunk_sum) {
+  std::vector<double>& partial = parts.buffer[turn];
+  turn ^= 1;
 #pragma omp for schedule(static)
   for (long c = 0; c < chunks; ++c) partial[c] = chunk_sum(c);
   double s = 0.0;
   for (long c = 0; c < chunks; ++c) s += partial[c];
-#pragma omp barrier
   return s;
 }
 
