@@ -1,8 +1,9 @@
 // The loops of a pressure solve that runs inside one OpenMP parallel region: CG and its preconditioner's cycle are
 // dozens of short loops per iteration, and at a few thousand unknowns starting and joining a team for each costs
 // about as much as the loop (docs/results.md). Every thread of the team calls these in the same order with the same
-// arguments (or a single thread calls them outside any parallel region, where they run serially); each ends with a
-// barrier. Each element is computed the same way whichever thread takes it, so results do not depend on the team.
+// arguments (or a single thread calls them outside any parallel region, where they run serially); forEach and once
+// end with a barrier, sum waits at one before it adds its parts. Each element is computed the same way whichever
+// thread takes it, so results do not depend on the team.
 #pragma once
 
 #include <vector>
