@@ -71,10 +71,12 @@ CgResult preconditionedConjugateGradient(const CsrView& a, const Preconditioner&
   const Eigen::Index n = b.size();
   team::SumParts parts(chunksOf(n));
   Eigen::VectorXd r(n), z(n), p(n), q(n);
+  team::Barrier barrier;
   // One team for the whole solve (mps/team.hpp). The scalars are private: every thread computes the same ones from
   // the same sums, so all take the same branches.
 #pragma omp parallel
   {
+    const team::Member member(barrier);
     Sums sums{parts};
     const double b_norm2 = dot(b, b, sums);
     const double threshold2 = tolerance * tolerance * b_norm2;
