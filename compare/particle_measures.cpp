@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numeric>
-#include <unordered_map>
 
 #include "compare/definitions.hpp"
 
@@ -26,37 +24,61 @@ struct DisjointSets {
   }
 };
 
-// Label of the largest cluster of points linked closer than `link`; one entry per point.
+// Label of the largest cluster of points linked closer than `link`; one entry per point. The candidates of a point
+// are the points of the 3 x 3 cells around its own, the cells at least `link` wide and the points sorted by cell
+// (a counting sort); a cloud spread far beyond its count, a splash, gets wider cells rather than a grid of mostly
+// empty ones. The clusters do not depend on the order in which pairs are found (each set's root is its smallest
+// point), so neither does the result.
 std::vector<bool> largestCluster(const std::vector<Vec2>& pts, double link) {
   const int n = static_cast<int>(pts.size());
   std::vector<bool> in(n, false);
   if (n == 0) return in;
-  auto key = [link](Vec2 p) {
-    const auto ix = static_cast<std::int64_t>(std::floor(p.x / link));
-    const auto iy = static_cast<std::int64_t>(std::floor(p.y / link));
-    return std::pair{ix, iy};
-  };
-  auto hash = [](std::int64_t ix, std::int64_t iy) { return (ix * 73856093) ^ (iy * 19349663); };
-  std::unordered_multimap<std::int64_t, int> grid;
-  grid.reserve(2 * n);
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const Vec2& p : pts)
+    if (std::isfinite(p.x) && std::isfinite(p.y)) {
+      x0 = std::min(x0, p.x);
+      x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y);
+      y1 = std::max(y1, p.y);
+    }
+  const double max_cells = 16.0 * n + 1024.0;
+  double cell = link;
+  if (std::isfinite(x0)) {
+    const double spread = ((x1 - x0) / link + 1.0) * ((y1 - y0) / link + 1.0);
+    if (spread > max_cells) cell = link * std::sqrt(spread / max_cells);
+  }
+  const auto nx = std::isfinite(x0) ? static_cast<long>((x1 - x0) / cell) + 1 : 1L;
+  const auto ny = std::isfinite(y0) ? static_cast<long>((y1 - y0) / cell) + 1 : 1L;
+  // A point that is not finite has no cell and links to nothing.
+  std::vector<long> cell_of(n, -1);
+  std::vector<int> cell_start(static_cast<std::size_t>(nx * ny) + 1, 0);
   for (int i = 0; i < n; ++i) {
-    auto [ix, iy] = key(pts[i]);
-    grid.emplace(hash(ix, iy), i);
+    if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y))) continue;
+    const long cx = std::min(nx - 1, static_cast<long>((pts[i].x - x0) / cell));
+    const long cy = std::min(ny - 1, static_cast<long>((pts[i].y - y0) / cell));
+    cell_of[i] = cy * nx + cx;
+    ++cell_start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  std::vector<int> sorted(static_cast<std::size_t>(cell_start.back()));
+  {
+    std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
+    for (int i = 0; i < n; ++i)
+      if (cell_of[i] >= 0) sorted[fill[cell_of[i]]++] = i;
   }
   DisjointSets sets(n);
   const double link2 = link * link;
   for (int i = 0; i < n; ++i) {
-    auto [ix, iy] = key(pts[i]);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        auto range = grid.equal_range(hash(ix + dx, iy + dy));
-        for (auto it = range.first; it != range.second; ++it) {
-          const int j = it->second;
+    if (cell_of[i] < 0) continue;
+    const long cx = cell_of[i] % nx, cy = cell_of[i] / nx;
+    for (long yy = std::max(0L, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy)
+      for (long xx = std::max(0L, cx - 1); xx <= std::min(nx - 1, cx + 1); ++xx)
+        for (int k = cell_start[yy * nx + xx]; k < cell_start[yy * nx + xx + 1]; ++k) {
+          const int j = sorted[k];
           if (j <= i) continue;
           const double ddx = pts[j].x - pts[i].x, ddy = pts[j].y - pts[i].y;
           if (ddx * ddx + ddy * ddy < link2) sets.unite(i, j);
         }
-      }
   }
   std::vector<int> size(n, 0);
   for (int i = 0; i < n; ++i) ++size[sets.find(i)];

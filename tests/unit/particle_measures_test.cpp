@@ -2,6 +2,10 @@
 // its sand, on hand-made samples whose answers are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "compare/definitions.hpp"
 
 namespace mpsv::compare {
@@ -44,6 +48,42 @@ TEST(ParticleMeasures, ADetachedDropletOnTheBedDoesNotMoveTheFront) {
   const SampleMeasures m = measureParticles(s, flatBed());
   EXPECT_NEAR(m.front_x, 0.2, 1e-12);
   EXPECT_NEAR(m.main_body_fraction, 200.0 / 202.0, 1e-12);
+}
+
+TEST(ParticleMeasures, ASplashFarAwayLeavesTheMainBodyWhole) {
+  // One particle a kilometre off makes the cloud's box a million times its count in link-sized cells: the cells
+  // widen, and the body's links must all still be found. A particle that is not finite links to nothing.
+  ParticleSample s;
+  s.spacing = kL0;
+  addBlock(s, 0.0, 0.0, 20, 10);
+  s.position.push_back({1000.0, 1000.0});
+  s.sand_share.push_back(0.0);
+  s.position.push_back({std::nan(""), 0.05});
+  s.sand_share.push_back(0.0);
+  const SampleMeasures m = measureParticles(s, flatBed());
+  EXPECT_NEAR(m.front_x, 0.2, 1e-12);
+  EXPECT_NEAR(m.main_body_fraction, 200.0 / 202.0, 1e-12);
+}
+
+TEST(ParticleMeasures, TwoBodiesLinkedByAChainOfParticlesAreOne) {
+  // A body, a diagonal chain of particles 1.7 l0 apart (within the 2 l0 link) and a second body: one cluster, with
+  // the points numbered up the chain and down it, so that every link is found from its lower-left end once and
+  // from its upper-right end once.
+  for (const bool upwards : {true, false}) {
+    ParticleSample s;
+    s.spacing = kL0;
+    std::vector<Vec2> chain;
+    for (int k = 1; k <= 13; ++k) chain.push_back({0.045 + 1.2 * kL0 * k, 0.045 + 1.2 * kL0 * k});
+    if (!upwards) std::reverse(chain.begin(), chain.end());
+    addBlock(s, upwards ? 0.0 : 0.2, upwards ? 0.0 : 0.2, 5, 5);
+    for (const Vec2& c : chain) {
+      s.position.push_back(c);
+      s.sand_share.push_back(0.0);
+    }
+    addBlock(s, upwards ? 0.2 : 0.0, upwards ? 0.2 : 0.0, 5, 5);
+    const SampleMeasures m = measureParticles(s, flatBed());
+    EXPECT_DOUBLE_EQ(m.main_body_fraction, 1.0) << (upwards ? "numbered up the chain" : "numbered down the chain");
+  }
 }
 
 TEST(ParticleMeasures, TheOverflowedWaterDoesNotTakeTheMainBodysPlace) {
