@@ -8,11 +8,13 @@
 # an output every 0.02 s, as often as this project writes a snapshot. Its front is measured with this suite's
 # definitions (`mpsverify measure`) on one more run that writes every 0.0025 s (the scene's series interval), and
 # both fronts against Martin & Moyce with `mpsverify metrics`. Measure with nothing else running on the machine.
-# Usage: MPS_BASIC_SRC=DIR ARGPARSE_INCLUDE=DIR [REPEATS=3] [DT=2.0e-4] bench/mps_basic_side_by_side.sh [BUILD] [OUTDIR]
+# Usage: MPS_BASIC_SRC=DIR ARGPARSE_INCLUDE=DIR [REPEATS=3] [DT=2.0e-4] [SETS="--set key=value ..."]
+#        bench/mps_basic_side_by_side.sh [BUILD] [OUTDIR]
 #   MPS_BASIC_SRC: a checkout of MPS-Basic. ARGPARSE_INCLUDE: the include/ folder of p-ranav/argparse (v3.0), which
 #   its CMake would fetch from the network; it is built here with g++ -O3 -fopenmp against Debian's Eigen, yaml-cpp
 #   and fast-cpp-csv-parser (apt-get install libeigen3-dev libyaml-cpp-dev libfccp-dev). BUILD: this project's
-#   build directory (default build).
+#   build directory (default build). SETS: overrides of this project's scene for its runs, e.g. a larger Courant
+#   number (the front error of both codes is printed, so that the comparison stays at equal or better accuracy).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=${MPS_BASIC_SRC:?set MPS_BASIC_SRC to a checkout of MPS-Basic}
@@ -89,10 +91,11 @@ run_basic() {  # threads, settings, output directory
 }
 run_ours() {  # threads, output directory
   OMP_DYNAMIC=false OMP_NUM_THREADS=$1 "$ours" mps scenes/dam_break.toml --out "$2" --force --quiet \
-    --set time.end=0.2588 > /dev/null
+    --set time.end=0.2588 ${SETS:-} > /dev/null
 }
 
 echo "this project: $ours ($("$ours" --version)); MPS-Basic: $basic ($(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo 'not a git checkout'))"
+echo "this project's scene overrides (SETS): ${SETS:-none}"
 echo "load before: $(uptime)"
 for ((round = 1; round <= repeats; round++)); do
   for threads in 1 2; do
