@@ -59,13 +59,18 @@ WallGeometry::WallGeometry(const std::vector<Wall>& walls) {
 WallGeometry::Proximity WallGeometry::nearest(Vec2 p) const {
   // Nearest point over all segments; at a shared vertex the sign comes from the pseudo-normal (the sum of the
   // two segments' normals), which is exact for polylines in 2D.
+  // A segment whose squared distance exceeds the best one's by more than their round-off is passed over before its
+  // hypot: hypot would have put it behind the best too.
   Proximity best{INFINITY, {0.0, 1.0}};
+  double best_squared = INFINITY;
   for (std::size_t s = 0; s < segments_.size(); ++s) {
     const Segment& seg = segments_[s];
     const Vec2 e = sub(seg.b, seg.a);
     const double t = std::clamp(dot(sub(p, seg.a), e) / dot(e, e), 0.0, 1.0);
     const Vec2 c{seg.a.x + t * e.x, seg.a.y + t * e.y};
-    const double d = std::hypot(p.x - c.x, p.y - c.y);
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    if (dx * dx + dy * dy > best_squared * (1.0 + 1e-9)) continue;
+    const double d = std::hypot(dx, dy);
     if (d >= std::abs(best.distance)) continue;
     Vec2 pseudo = seg.normal;
     if (t <= 0.0 && s > 0 && segments_[s - 1].wall == seg.wall)
@@ -76,6 +81,7 @@ WallGeometry::Proximity WallGeometry::nearest(Vec2 p) const {
     // The normal points from the wall into the fluid: along p - c outside the solid, against it inside.
     const Vec2 normal = d > 0.0 ? Vec2{sign * (p.x - c.x) / d, sign * (p.y - c.y) / d} : seg.normal;
     best = {sign * d, normal};
+    best_squared = d * d;
   }
   return best;
 }
