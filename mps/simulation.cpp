@@ -295,6 +295,7 @@ StepStats Simulation::step(double dt_limit) {
     Stopwatch sw(times_.checks);
     long crossings = 0;
     bool finite = true;
+#pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(&& : finite)
     for (std::size_t i = first; i < n; ++i) {
       finite &= std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]);
       if (walls_.crosses({x_old_[i], y_old_[i]}, {p.x[i], p.y[i]})) ++crossings;
