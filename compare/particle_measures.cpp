@@ -25,10 +25,10 @@ struct DisjointSets {
 };
 
 // Label of the largest cluster of points linked closer than `link`; one entry per point. The candidates of a point
-// are the points of the 3 x 3 cells around its own, the cells at least `link` wide and the points sorted by cell
-// (a counting sort); a cloud spread far beyond its count, a splash, gets wider cells rather than a grid of mostly
-// empty ones. The clusters do not depend on the order in which pairs are found (each set's root is its smallest
-// point), so neither does the result.
+// are the points of the 3 x 3 cells around its own (half of them, below), the cells at least `link` wide and the
+// points sorted by cell (a counting sort); a cloud spread far beyond its count, a splash, gets wider cells rather
+// than a grid of mostly empty ones. The clusters do not depend on the order in which pairs are found (each set's
+// root is its smallest point), so neither does the result.
 std::vector<bool> largestCluster(const std::vector<Vec2>& pts, double link) {
   const int n = static_cast<int>(pts.size());
   std::vector<bool> in(n, false);
@@ -66,19 +66,25 @@ std::vector<bool> largestCluster(const std::vector<Vec2>& pts, double link) {
     for (int i = 0; i < n; ++i)
       if (cell_of[i] >= 0) sorted[fill[cell_of[i]]++] = i;
   }
+  // Each pair is looked at once: within a cell from its lower-numbered point, across cells from the cell whose
+  // neighbour lies ahead of it (right, or in the row above).
   DisjointSets sets(n);
   const double link2 = link * link;
+  auto linkTo = [&](int i, long cell, bool same_cell) {
+    for (int k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+      const int j = sorted[k];
+      if (same_cell && j <= i) continue;
+      const double ddx = pts[j].x - pts[i].x, ddy = pts[j].y - pts[i].y;
+      if (ddx * ddx + ddy * ddy < link2) sets.unite(i, j);
+    }
+  };
   for (int i = 0; i < n; ++i) {
     if (cell_of[i] < 0) continue;
     const long cx = cell_of[i] % nx, cy = cell_of[i] / nx;
-    for (long yy = std::max(0L, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy)
-      for (long xx = std::max(0L, cx - 1); xx <= std::min(nx - 1, cx + 1); ++xx)
-        for (int k = cell_start[yy * nx + xx]; k < cell_start[yy * nx + xx + 1]; ++k) {
-          const int j = sorted[k];
-          if (j <= i) continue;
-          const double ddx = pts[j].x - pts[i].x, ddy = pts[j].y - pts[i].y;
-          if (ddx * ddx + ddy * ddy < link2) sets.unite(i, j);
-        }
+    linkTo(i, cell_of[i], true);
+    if (cx + 1 < nx) linkTo(i, cell_of[i] + 1, false);
+    if (cy + 1 < ny)
+      for (long xx = std::max(0L, cx - 1); xx <= std::min(nx - 1, cx + 1); ++xx) linkTo(i, (cy + 1) * nx + xx, false);
   }
   std::vector<int> size(n, 0);
   for (int i = 0; i < n; ++i) ++size[sets.find(i)];
@@ -134,7 +140,8 @@ SampleMeasures measureParticles(const ParticleSample& sample, const Probes& prob
     }
     if (!main[i]) continue;
     ++in_main;
-    if (distanceToPolyline(pos[i], probes.bed) <= l0) front = std::max(front, pos[i].x);
+    // Only a particle beyond the front so far can move it: the distance to the bed is asked of those alone.
+    if (pos[i].x > front && distanceToPolyline(pos[i], probes.bed) <= l0) front = pos[i].x;
     if (probes.height_x && std::abs(pos[i].x - *probes.height_x) <= l0) top = std::max(top, pos[i].y);
   }
   m.main_body_fraction = static_cast<double>(in_main) / static_cast<double>(n);

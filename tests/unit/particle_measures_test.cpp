@@ -66,24 +66,28 @@ TEST(ParticleMeasures, ASplashFarAwayLeavesTheMainBodyWhole) {
 }
 
 TEST(ParticleMeasures, TwoBodiesLinkedByAChainOfParticlesAreOne) {
-  // A body, a diagonal chain of particles 1.7 l0 apart (within the 2 l0 link) and a second body: one cluster, with
-  // the points numbered up the chain and down it, so that every link is found from its lower-left end once and
-  // from its upper-right end once.
-  for (const bool upwards : {true, false}) {
-    ParticleSample s;
-    s.spacing = kL0;
-    std::vector<Vec2> chain;
-    for (int k = 1; k <= 13; ++k) chain.push_back({0.045 + 1.2 * kL0 * k, 0.045 + 1.2 * kL0 * k});
-    if (!upwards) std::reverse(chain.begin(), chain.end());
-    addBlock(s, upwards ? 0.0 : 0.2, upwards ? 0.0 : 0.2, 5, 5);
-    for (const Vec2& c : chain) {
-      s.position.push_back(c);
-      s.sand_share.push_back(0.0);
+  // A body, a diagonal chain of particles 1.7 l0 apart (within the 2 l0 link) and a second body: one cluster. The
+  // chain runs up to the right and, mirrored, up to the left, its points numbered up the chain and down it, so that
+  // every link between cells is found from each of its ends and in each diagonal direction.
+  for (const bool mirrored : {false, true})
+    for (const bool upwards : {true, false}) {
+      ParticleSample s;
+      s.spacing = kL0;
+      std::vector<Vec2> chain;
+      for (int k = 1; k <= 13; ++k) chain.push_back({0.045 + 1.2 * kL0 * k, 0.045 + 1.2 * kL0 * k});
+      if (!upwards) std::reverse(chain.begin(), chain.end());
+      addBlock(s, upwards ? 0.0 : 0.2, upwards ? 0.0 : 0.2, 5, 5);
+      for (const Vec2& c : chain) {
+        s.position.push_back(c);
+        s.sand_share.push_back(0.0);
+      }
+      addBlock(s, upwards ? 0.2 : 0.0, upwards ? 0.2 : 0.0, 5, 5);
+      if (mirrored)
+        for (Vec2& q : s.position) q.x = 0.25 - q.x;
+      const SampleMeasures m = measureParticles(s, flatBed());
+      EXPECT_DOUBLE_EQ(m.main_body_fraction, 1.0)
+          << (mirrored ? "up to the left, " : "up to the right, ") << (upwards ? "numbered up" : "numbered down");
     }
-    addBlock(s, upwards ? 0.2 : 0.0, upwards ? 0.2 : 0.0, 5, 5);
-    const SampleMeasures m = measureParticles(s, flatBed());
-    EXPECT_DOUBLE_EQ(m.main_body_fraction, 1.0) << (upwards ? "numbered up the chain" : "numbered down the chain");
-  }
 }
 
 TEST(ParticleMeasures, TheOverflowedWaterDoesNotTakeTheMainBodysPlace) {
