@@ -48,8 +48,8 @@ class Barrier {
   }
 
  private:
-  // libgomp spins 300 000 rounds by default and 1 000 when the team outnumbers the processors.
-  static constexpr long kSpins = 300000, kSpinsOversubscribed = 1000;
+  // libgomp's own defaults (GOMP_SPINCOUNT unset): 300 000 rounds, 100 when the threads outnumber the processors.
+  static constexpr long kSpins = 300000, kSpinsOversubscribed = 100;
   static void pause() {
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
