@@ -8,7 +8,10 @@
 // MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner.scheme=amg).
 // BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG, whose options
 // MPSV_AMG_OPTIONS="strength=0.05;sweeps=1;weight=1.333;coarsest=100;cycle=1" overrides (to compare variants).
+// BM_TeamWait: a wait of the whole team, on OpenMP's barrier (argument 0) and on the solve's own (1, mps/team.hpp),
+// in a team of OMP_NUM_THREADS; the counter us_per_wait is the time of one wait.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,6 +29,7 @@
 #include "mps/operators.hpp"
 #include "mps/ppe.hpp"
 #include "mps/simulation.hpp"
+#include "mps/team.hpp"
 
 using namespace mpsv;
 
@@ -275,8 +279,30 @@ void BM_Step(benchmark::State& state) {
   }
 }
 
+// Waits of the team: a parallel region of 10 000 waits per iteration, so that its fork and join (a few
+// microseconds) add well under a thousandth of a microsecond to a wait.
+void BM_TeamWait(benchmark::State& state) {
+  constexpr int kBatch = 10000;
+  const bool own = state.range(0) == 1;
+  mps::team::Barrier barrier;
+  for (auto _ : state) {
+#pragma omp parallel
+    for (int k = 0; k < kBatch; ++k) {
+      if (own) {
+        barrier.wait(omp_get_num_threads());
+      } else {
+#pragma omp barrier
+      }
+    }
+  }
+  state.counters["us_per_wait"] = benchmark::Counter(
+      static_cast<double>(kBatch) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["threads"] = omp_get_max_threads();
+}
+
 }  // namespace
 
+BENCHMARK(BM_TeamWait)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighbourSearch)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumberDensity)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
