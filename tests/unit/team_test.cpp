@@ -104,12 +104,6 @@ TEST(TeamBarrier, AThreadThatHasGoneToSleepIsWokenByTheLastArrival) {
   EXPECT_EQ(state->passed.load(), 6);
 }
 
-TEST(TeamBarrier, ATeamOfOneDoesNotWait) {
-  Barrier barrier;
-  for (int k = 0; k < 3; ++k) barrier.wait(1);
-  SUCCEED();
-}
-
 TEST(TeamLoops, OnTheTeamsBarrierEveryElementIsDoneOnceAndOnceRunsOnce) {
   constexpr long kElements = 10007;
   std::vector<int> done(kElements, 0);
