@@ -33,9 +33,10 @@ std::vector<bool> largestCluster(const std::vector<Vec2>& pts, double link) {
   const int n = static_cast<int>(pts.size());
   std::vector<bool> in(n, false);
   if (n == 0) return in;
+  const auto finite = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (const Vec2& p : pts)
-    if (std::isfinite(p.x) && std::isfinite(p.y)) {
+    if (finite(p)) {
       x0 = std::min(x0, p.x);
       x1 = std::max(x1, p.x);
       y0 = std::min(y0, p.y);
@@ -53,7 +54,7 @@ std::vector<bool> largestCluster(const std::vector<Vec2>& pts, double link) {
   std::vector<long> cell_of(n, -1);
   std::vector<int> cell_start(static_cast<std::size_t>(nx * ny) + 1, 0);
   for (int i = 0; i < n; ++i) {
-    if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y))) continue;
+    if (!finite(pts[i])) continue;
     const long cx = std::min(nx - 1, static_cast<long>((pts[i].x - x0) / cell));
     const long cy = std::min(ny - 1, static_cast<long>((pts[i].y - y0) / cell));
     cell_of[i] = cy * nx + cx;

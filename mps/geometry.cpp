@@ -77,9 +77,9 @@ WallGeometry::Proximity WallGeometry::nearest(Vec2 p) const {
       pseudo = {pseudo.x + segments_[s - 1].normal.x, pseudo.y + segments_[s - 1].normal.y};
     if (t >= 1.0 && s + 1 < segments_.size() && segments_[s + 1].wall == seg.wall)
       pseudo = {pseudo.x + segments_[s + 1].normal.x, pseudo.y + segments_[s + 1].normal.y};
-    const double sign = dot(sub(p, c), pseudo) >= 0.0 ? 1.0 : -1.0;
+    const double sign = dx * pseudo.x + dy * pseudo.y >= 0.0 ? 1.0 : -1.0;
     // The normal points from the wall into the fluid: along p - c outside the solid, against it inside.
-    const Vec2 normal = d > 0.0 ? Vec2{sign * (p.x - c.x) / d, sign * (p.y - c.y) / d} : seg.normal;
+    const Vec2 normal = d > 0.0 ? Vec2{sign * dx / d, sign * dy / d} : seg.normal;
     best = {sign * d, normal};
     best_squared = d * d;
   }

@@ -98,7 +98,7 @@ void ZeroFillIncompleteCholesky::apply(const Eigen::VectorXd& r, Eigen::VectorXd
 
 // The blocks shared by the team of the solve (mps/team.hpp), one thread per block at a time.
 void ZeroFillIncompleteCholesky::apply(Eigen::VectorXd& z) const {
-#pragma omp for schedule(static, 1)
+#pragma omp for schedule(static, 1) nowait
   for (int b = 0; b < blocks_; ++b) {
     const Eigen::Index first = blockBegin(b), last = blockBegin(b + 1);
     for (Eigen::Index i = first; i < last; ++i) {  // L y = r
@@ -112,6 +112,7 @@ void ZeroFillIncompleteCholesky::apply(Eigen::VectorXd& z) const {
       for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) z[col_[p]] -= value_[p] * zi;
     }
   }
+  team::wait();
 }
 
 std::string ZeroFillIncompleteCholesky::describe() const {
