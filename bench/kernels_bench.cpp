@@ -127,6 +127,19 @@ void BM_NeighbourSearch(benchmark::State& state) {
   state.counters["pairs"] = static_cast<double>(nl.pairCount());
 }
 
+// The pairs' geometry from the positions, the list kept: what a step does when no particle has moved half the skin.
+void BM_NeighbourRefresh(benchmark::State& state) {
+  auto& sim = damBreak(static_cast<int>(state.range(0)));
+  mps::NeighbourList nl;
+  mps::Simulation::buildNeighbourList(sim.particles(), sim.kernel(), nl);
+  for (auto _ : state) {
+    mps::refreshGeometry(sim.particles(), nl);
+    benchmark::DoNotOptimize(nl.near.data());
+  }
+  countParticles(state, sim);
+  state.counters["pairs"] = static_cast<double>(nl.pairCount());
+}
+
 void BM_NumberDensity(benchmark::State& state) {
   auto& sim = damBreak(static_cast<int>(state.range(0)));
   mps::NeighbourList nl;
@@ -304,6 +317,7 @@ void BM_TeamWait(benchmark::State& state) {
 
 BENCHMARK(BM_TeamWait)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighbourSearch)->Apply(resolutions)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourRefresh)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumberDensity)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Laplacian)->Apply(resolutions)->Unit(benchmark::kMillisecond);

@@ -142,43 +142,48 @@ void setGeometry(Neighbour& nb, const Particles& p, long i) {
   nb.r = std::sqrt(nb.dx * nb.dx + nb.dy * nb.dy);
 }
 
-// The rows' estimated work before each boundary of the chunks of kParticleChunk rows (chunks + 1 sums): a fluid
-// row 1, a wall row 0.5 (the fluid on one side only), a dummy none (no row).
-std::vector<double> chunkWork(const Particles& p, long chunks) {
-  const auto n = static_cast<long>(p.size());
-  std::vector<double> work(static_cast<std::size_t>(chunks) + 1, 0.0);
+}  // namespace
+
+void NeighbourList::partitionRows(const Particles& p) {
+  const auto n = static_cast<long>(rows());
+  const long chunks = (n + kParticleChunk - 1) / kParticleChunk;
+  chunk_work.assign(static_cast<std::size_t>(chunks) + 1, 0.0);
   for (long c = 0; c < chunks; ++c) {
     double sum = 0.0;
     for (long i = c * kParticleChunk; i < std::min(n, (c + 1) * kParticleChunk); ++i)
       sum += p.kind[i] == Kind::Dummy ? 0.0 : (p.kind[i] == Kind::Fluid ? 1.0 : 0.5);
-    work[c + 1] = work[c] + sum;
+    chunk_work[c + 1] = chunk_work[c] + sum;
   }
-  return work;
 }
 
-// The chunks [first, last) that the calling thread of the team takes in the search and in the refresh: contiguous
-// runs of equal estimated work, the same in every pass, so that each thread finds in its cache the rows it wrote
-// (with a dynamic schedule the rows move between the cores' caches from pass to pass; docs/results.md).
-std::pair<long, long> chunksOfThisThread(const std::vector<double>& work) {
+RowRange NeighbourList::rowsOfThisThread(long begin, long end) const {
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
-  const long chunks = static_cast<long>(work.size()) - 1;
+  if (end <= begin) return {begin, begin};
+  if (!rowsPartitioned() || end > static_cast<long>(rows()))
+    return {begin + (end - begin) * t / team, begin + (end - begin) * (t + 1) / team};
+  // The work before row i, to the chunk: the chunks' sums do not say where within a chunk a row lies.
+  const double from = chunk_work[begin / kParticleChunk], to = chunk_work[(end - 1) / kParticleChunk + 1];
   auto boundary = [&](int k) {
-    if (k == 0) return 0L;
-    if (k == team) return chunks;
-    return static_cast<long>(std::lower_bound(work.begin(), work.end(), work.back() * k / team) - work.begin());
+    if (k == 0) return begin;
+    if (k == team) return end;
+    const long chunk =
+        std::lower_bound(chunk_work.begin(), chunk_work.end(), from + (to - from) * k / team) - chunk_work.begin();
+    return std::clamp(chunk * kParticleChunk, begin, end);
   };
   return {boundary(t), boundary(t + 1)};
 }
 
-// Every pair of one part (near or far) of every row, from the current positions.
-void refreshPart(const Particles& p, const std::vector<int>& start, std::vector<Neighbour>& pairs,
-                 const std::vector<double>& work) {
-  const auto n = static_cast<long>(start.size()) - 1;
+namespace {
+
+// Every pair of both parts of every row, from the current positions.
+void refreshRows(const Particles& p, NeighbourList& list) {
+  const auto n = static_cast<long>(list.rows());
 #pragma omp parallel
   {
-    const auto [first, last] = chunksOfThisThread(work);
-    for (long i = first * kParticleChunk; i < std::min(n, last * kParticleChunk); ++i)
-      for (int k = start[i]; k < start[i + 1]; ++k) setGeometry(pairs[k], p, i);
+    const auto [first, last] = list.rowsOfThisThread(0, n);
+    for (auto [start, pairs] : {std::pair{&list.near_start, &list.near}, std::pair{&list.far_start, &list.far}})
+      for (long i = first; i < last; ++i)
+        for (int k = (*start)[i]; k < (*start)[i + 1]; ++k) setGeometry((*pairs)[k], p, i);
   }
 }
 
@@ -229,12 +234,17 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
 
   // Pass 1: test the candidates and count each row's pairs; pass 2: write them. Both parallel, no atomics.
   const KeepRun keep = candidateTest(search);
-  const std::vector<double> work = chunkWork(p, chunks);
+  out.partitionRows(p);
+  // The chunks of the calling thread's rows (their bounds are chunk bounds).
+  auto chunksOfThisThread = [&] {
+    const auto [first, last] = out.rowsOfThisThread(0, ni);
+    return std::pair{first / kParticleChunk, (last + kParticleChunk - 1) / kParticleChunk};
+  };
 #pragma omp parallel
   {
     std::vector<int> near_row, far_row;      // the kept candidates of one row
     std::vector<int> near_chunk, far_chunk;  // those of the chunk's rows
-    const auto [first, last] = chunksOfThisThread(work);
+    const auto [first, last] = chunksOfThisThread();
     for (long c = first; c < last; ++c) {
       // Filled in this thread's own vectors and swapped in whole: the chunks' vectors sit side by side, and where
       // two threads' runs of chunks meet, growing them in place would write one cache line from both at every row.
@@ -285,7 +295,7 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   };
 #pragma omp parallel
   {
-    const auto [first, last] = chunksOfThisThread(work);
+    const auto [first, last] = chunksOfThisThread();
     for (long c = first; c < last; ++c) {
       const long rows_begin = c * kParticleChunk, rows_end = std::min(ni, rows_begin + kParticleChunk);
       fill(rows_begin, rows_end, near_found[c], out.near_start, out.near);
@@ -295,9 +305,8 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
 }
 
 void refreshGeometry(const Particles& p, NeighbourList& list) {
-  const std::vector<double> work = chunkWork(p, (static_cast<long>(list.rows()) + kParticleChunk - 1) / kParticleChunk);
-  refreshPart(p, list.near_start, list.near, work);
-  refreshPart(p, list.far_start, list.far, work);
+  if (!list.rowsPartitioned()) list.partitionRows(p);
+  refreshRows(p, list);
 }
 
 void refreshGeometryOf(const Particles& p, NeighbourList& list, const std::vector<int>& moved) {
@@ -339,6 +348,7 @@ void buildNeighboursBruteForce(const Particles& p, double cutoff, NeighbourList&
       }
     out.far_start[i + 1] = static_cast<int>(out.far.size());
   }
+  out.partitionRows(p);
 }
 
 }  // namespace mpsv::mps

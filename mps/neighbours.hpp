@@ -3,16 +3,14 @@
 // never recompute distances.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "mps/particles.hpp"
 
 namespace mpsv::mps {
 
-// Chunk of the dynamic schedule of loops over every particle: their cost follows the neighbour count, which is
-// zero at dummy particles and about half at walls, and the walls come first, so a static split would hand one of two
-// threads most of the cheap particles. Each particle's result is written to its own slot, so the schedule
-// changes nothing in the result.
+// The rows of the list are shared among the threads in chunks of this many (NeighbourList::rowsOfThisThread).
 constexpr int kParticleChunk = 256;
 
 struct Neighbour {
@@ -55,6 +53,22 @@ class PairSpan {
   const Neighbour *near_first_, *near_last_, *far_first_, *far_last_;
 };
 
+// The rows [first, last), as a range of indices: for (long i : rows).
+struct RowRange {
+  long first, last;
+  struct iterator {
+    long i;
+    long operator*() const { return i; }
+    iterator& operator++() {
+      ++i;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return i != o.i; }
+  };
+  iterator begin() const { return {first}; }
+  iterator end() const { return {last}; }
+};
+
 // Each row is held in two parts, each part of all rows in one array: the near part, the pairs that were closer than
 // near_radius + skin at the build, and the far part, the rest. The operators of the shorter radius (number density,
 // gradient, source, collision) stream through the near array alone, which holds about half the pairs at re = 2.1
@@ -88,6 +102,18 @@ struct NeighbourList {
   // The search's work space, kept so that a rebuild reuses its capacity instead of growing it again: the sorted
   // positions of the pairs found by each chunk of rows.
   std::vector<std::vector<int>> found_near, found_far;
+
+  // The rows in [begin, end) that the calling thread of a parallel region takes: a contiguous share of equal
+  // estimated work, split at chunks of kParticleChunk rows, the same in every pass over the same range. The search,
+  // the refresh and the passes over the pairs all share the rows this way, so that each core reads the rows it
+  // wrote from its own cache (with a dynamic schedule half the rows move between the cores' caches from pass to
+  // pass; docs/results.md). Rows are split evenly where no estimate was made (partitionRows).
+  RowRange rowsOfThisThread(long begin, long end) const;
+  // The estimate of each row's work: a fluid row 1, a wall row 0.5 (the fluid on one side only), a dummy none (no
+  // row); computed by the search, and by the refresh where the list came from elsewhere (a checkpoint).
+  void partitionRows(const Particles& particles);
+  bool rowsPartitioned() const { return chunk_work.size() == (rows() + kParticleChunk - 1) / kParticleChunk + 1; }
+  std::vector<double> chunk_work;  // the estimated work before each chunk's first row, chunks + 1 sums
 };
 
 // How the search tests its candidates: Best takes AVX-512 where the processor has it, else the scalar loop; both

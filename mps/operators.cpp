@@ -9,8 +9,8 @@ namespace mpsv::mps {
 void numberDensity(const Particles& p, const NeighbourList& nl, double re, std::vector<double>& n) {
   const auto count = static_cast<long>(p.size());
   n.resize(p.size());
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long i = 0; i < count; ++i) {
+#pragma omp parallel
+  for (const long i : nl.rowsOfThisThread(0, count)) {
     double sum = 0.0;
     for (const Neighbour& nb : nl.within(i, re)) sum += weight(nb.r, re);
     n[i] = sum;

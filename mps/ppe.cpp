@@ -86,11 +86,18 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   weak_local_.resize(m);
   rhs_.resize(m);
   solution_.resize(m);
+  // The rows of each thread's particles (the list's partition), here and in the packing below.
+  auto unknownsOfThisThread = [&] {
+    const RowRange rows = nl.rowsOfThisThread(0, static_cast<long>(n));
+    auto row_of = [&](long i) {
+      return std::lower_bound(particle_of_.begin(), particle_of_.end(), i) - particle_of_.begin();
+    };
+    return RowRange{row_of(rows.first), row_of(rows.last)};
+  };
 #pragma omp parallel
   {
     std::vector<double> row_coefficients;
-#pragma omp for schedule(dynamic, kParticleChunk)
-    for (long r = 0; r < m; ++r) {
+    for (const long r : unknownsOfThisThread()) {
       const int i = particle_of_[r];
       const PairSpan pairs = nl.within(i, re);
       row_coefficients.resize(pairs.size());
@@ -151,8 +158,8 @@ void PressurePoisson::assemble(const Particles& p, const NeighbourList& nl, cons
   matrix_.inner.resize(outer[m]);
   matrix_.value.resize(outer[m]);
   matrix_.weak_first.resize(m);
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < m; ++r) {
+#pragma omp parallel
+  for (const long r : unknownsOfThisThread()) {
     const int strong = weak_local_[r], tail = outer[r + 1] - outer[r] - strong;  // weak couplings and the diagonal
     matrix_.weak_first[r] = outer[r] + strong;
     std::copy_n(bounded_inner_.begin() + bound[r], strong, matrix_.inner.begin() + outer[r]);
@@ -170,8 +177,8 @@ void PressurePoisson::fillSurface(Particles& p, const NeighbourList& nl, const K
   const PairCoefficient coefficient(k, s);
   const double re = coefficient.radius();
   const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-  for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
+#pragma omp parallel
+  for (const long j : nl.rowsOfThisThread(static_cast<long>(p.firstFluid()), n)) {
     if (!p.surface[j]) continue;
     double sum = 0.0, weights = 0.0;
     for (const Neighbour& nb : nl.within(j, re)) {

@@ -212,8 +212,8 @@ double Simulation::pairApproachDt() const {
   double dt = std::numeric_limits<double>::infinity();
   const auto first = static_cast<long>(p.firstFluid()), n = static_cast<long>(p.size());
   // A minimum: the same whatever the thread count.
-#pragma omp parallel for schedule(static) reduction(min : dt)
-  for (long i = first; i < n; ++i)
+#pragma omp parallel reduction(min : dt)
+  for (const long i : neighbours_.rowsOfThisThread(first, n))
     for (const Neighbour& nb : neighbours_.within(i, re)) {
       if (nb.r >= re || nb.r <= 0.0) continue;
       const int j = nb.j;

@@ -79,8 +79,8 @@ class Collision final : public Effect {
     dvx_.assign(p.size(), 0.0);
     dvy_.assign(p.size(), 0.0);
     int collisions = 0;
-#pragma omp parallel for schedule(static) reduction(+ : collisions)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel reduction(+ : collisions)
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       for (const Neighbour& nb : ctx.neighbours.within(i, distance_)) {
         if (nb.r >= distance_ || nb.r <= 0.0) continue;
         const int j = nb.j;

@@ -57,8 +57,8 @@ class ParticleShifting final : public Effect {
     const auto first = static_cast<long>(p.firstFluid());
     // Every shift from the positions before any is applied, so the result does not depend on the thread count.
     for (auto* v : {&shift_x_, &shift_y_, &dvx_, &dvy_}) v->assign(p.size(), 0.0);
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       if (p.kind[i] != Kind::Fluid || p.surface[i] || p.n[i] < thin) continue;
       const double d = coefficient_ * l0_ * std::hypot(p.vx[i], p.vy[i]) * ctx.dt;
       if (d == 0.0) continue;
@@ -100,8 +100,8 @@ class ParticleShifting final : public Effect {
         dvy_[i] = kDim / n0 * (uyx * sx + uyy * sy);
       }
     }
-#pragma omp parallel for schedule(static)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       p.x[i] += shift_x_[i];
       p.y[i] += shift_y_[i];
       p.vx[i] += dvx_[i];

@@ -63,8 +63,8 @@ class SurfaceByAsymmetry final : public Effect {
     const double threshold2 = std::pow(alpha_ * flatSurfaceAsymmetry(ctx.kernel.l0, re), 2);
     const auto n = static_cast<long>(p.size());
     int count = 0;
-#pragma omp parallel for schedule(dynamic, kParticleChunk) reduction(+ : count)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel reduction(+ : count)
+    for (const long i : ctx.neighbours.rowsOfThisThread(0, n)) {
       bool surface = p.kind[i] != Kind::Dummy && p.n[i] < candidate;
       if (surface && p.n[i] >= definite) {
         double fx = 0.0, fy = 0.0;

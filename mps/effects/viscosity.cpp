@@ -53,8 +53,8 @@ class Viscosity final : public Effect {
     const auto n = static_cast<long>(p.size());
     const auto first = static_cast<long>(p.firstFluid());
     if (!mirrored_) {
-#pragma omp parallel for schedule(static)
-      for (long i = first; i < n; ++i) {
+#pragma omp parallel
+      for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
         const Grad lap = vectorLaplacianAt(i, ctx.neighbours, p.vx, p.vy, k.re_lap, k.n0_lap, k.lambda);
         ctx.ax[i] += nu_ * lap.x;
         ctx.ay[i] += nu_ * lap.y;
@@ -66,8 +66,8 @@ class Viscosity final : public Effect {
       for (long j = 0; j < first; ++j) wall_depth_[j] = std::max(0.0, -ctx.walls.signedDistance({p.x[j], p.y[j]}));
     }
     const double re = k.re_lap, c = 2.0 * kDim / (k.lambda * k.n0_lap), closest = 0.5 * l0_;
-#pragma omp parallel for schedule(static)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       // Over the wall particles, sum (u_w - u_i) w = -u_i sum ((d_i + d_w) / (d_i + b)) w.
       double su = 0.0, sv = 0.0, wall_w = 0.0, wall_wd = 0.0;
       for (const Neighbour& nb : ctx.neighbours.within(i, re)) {

@@ -21,8 +21,8 @@ class CorrectedMpsGradient final : public PressureGradient {
     const double re = ctx.kernel.re_n, c = kDim / ctx.kernel.n0;
     const auto n = static_cast<long>(p.size());
     minimum_.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : nl.rowsOfThisThread(0, n)) {
       if (!p.carriesPressure(i)) continue;
       double m = p.p[i];
       for (const Neighbour& nb : nl.within(i, re))
@@ -31,8 +31,8 @@ class CorrectedMpsGradient final : public PressureGradient {
     }
     gx.assign(p.size(), 0.0);
     gy.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(static)
-    for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
+#pragma omp parallel
+    for (const long i : nl.rowsOfThisThread(static_cast<long>(p.firstFluid()), n)) {
       double sx = 0.0, sy = 0.0;
       for (const Neighbour& nb : nl.within(i, re)) {
         const int j = nb.j;

@@ -19,8 +19,8 @@ class MinimumReferenceGradient final : public PressureGradient {
     const auto n = static_cast<long>(p.size());
     gx.assign(p.size(), 0.0);
     gy.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(static)
-    for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(static_cast<long>(p.firstFluid()), n)) {
       const Grad g =
           gradientAt(i, p, ctx.neighbours, p.p, ctx.kernel.re_n, ctx.kernel.n0, Partners::PressureCarrying, true);
       gx[i] = g.x;

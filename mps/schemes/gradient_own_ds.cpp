@@ -59,8 +59,8 @@ class OwnReferenceStabilisedGradient : public PressureGradient {
     const std::vector<double>* density = ctx.particle_density;  // null: one density (no multi_density effect)
     gx.assign(p.size(), 0.0);
     gy.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(static)
-    for (long i = static_cast<long>(p.firstFluid()); i < n; ++i) {
+#pragma omp parallel
+    for (const long i : nl.rowsOfThisThread(static_cast<long>(p.firstFluid()), n)) {
       double sx = 0.0, sy = 0.0, tx = 0.0, ty = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
       for (const Neighbour& nb : nl.within(i, re)) {
         const double r = nb.r;

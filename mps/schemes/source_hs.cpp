@@ -39,8 +39,8 @@ class HigherOrderSource : public PressureSource {
     const double re = ctx.kernel.re_n, n0 = ctx.kernel.n0, dt = ctx.dt;
     b.resize(p.size());
     const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(0, n)) {
       double dndt = 0.0;
       for (const Neighbour& nb : ctx.neighbours.within(i, re)) {
         const double r = nb.r;

@@ -28,8 +28,8 @@ class MixedSource final : public PressureSource {
     const double dt = ctx.dt, f = relax_ * rho0_ / (k.n0 * dt * dt);
     b.resize(p.size());
     const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(0, n)) {
       double div = 0.0;
       for (const Neighbour& nb : ctx.neighbours.within(i, k.re_n)) {
         if (nb.r >= k.re_n) continue;

@@ -34,8 +34,8 @@ class SurfaceHalfSpacingOut final : public SurfaceCondition {
     nx_.assign(p.size(), 0.0);
     ny_.assign(p.size(), 0.0);
     const double clear = 0.05 * k.n0;
-#pragma omp parallel for schedule(dynamic, kParticleChunk)
-    for (long j = static_cast<long>(p.firstFluid()); j < n; ++j) {
+#pragma omp parallel
+    for (const long j : nl.rowsOfThisThread(static_cast<long>(p.firstFluid()), n)) {
       if (!p.surface[j]) continue;
       double sx = 0.0, sy = 0.0;
       for (const Neighbour& nb : nl.within(j, k.re_n)) {

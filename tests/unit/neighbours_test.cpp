@@ -6,6 +6,8 @@
 #include <random>
 #include <set>
 
+#include <omp.h>
+
 #include "mps/neighbours.hpp"
 
 using namespace mpsv::mps;
@@ -157,4 +159,45 @@ TEST(Neighbours, VectorisedCandidateTestGivesTheScalarListBitForBit) {
   EXPECT_TRUE(same(vectorised.near, scalar.near));
   EXPECT_TRUE(same(vectorised.far, scalar.far));
   EXPECT_GT(vectorised.pairCount(), 50000u);
+}
+
+// The threads' shares of a range of rows tile it in thread order, split at chunk bounds, with equal estimated work to
+// within a chunk's, and come out the same in every pass: the search, the refresh and the operators then agree on
+// which thread takes which row.
+TEST(Neighbours, TheThreadsSharesOfTheRowsTileTheRangeWithEqualWork) {
+  Particles p;
+  const int walls = 700, fluid = 2300;  // walls (half a fluid row's work) first, as a scene orders them
+  for (int k = 0; k < walls + fluid; ++k)
+    p.add(k < walls / 2 ? Kind::Dummy : (k < walls ? Kind::Wall : Kind::Fluid), 0.01 * (k % 50), 0.01 * (k / 50),
+          1000.0, 0);
+  NeighbourList nl;
+  buildNeighbours(p, 0.025, nl);
+  ASSERT_TRUE(nl.rowsPartitioned());
+  auto work = [&](long i) { return p.kind[i] == Kind::Dummy ? 0.0 : (p.kind[i] == Kind::Fluid ? 1.0 : 0.5); };
+  for (const int team : {1, 2, 3, 4}) {
+    for (const auto& [begin, end] : {std::pair{0L, static_cast<long>(p.size())},
+                                     std::pair{long{walls}, long{walls + fluid}}, std::pair{10L, 20L}}) {
+      std::vector<RowRange> shares(team), again(team);
+#pragma omp parallel num_threads(team)
+      {
+        shares[omp_get_thread_num()] = nl.rowsOfThisThread(begin, end);
+        again[omp_get_thread_num()] = nl.rowsOfThisThread(begin, end);
+      }
+      long at = begin;
+      double total = 0.0;
+      for (long i = begin; i < end; ++i) total += work(i);
+      for (int t = 0; t < team; ++t) {
+        EXPECT_EQ(shares[t].first, at) << "team " << team << ", thread " << t;
+        EXPECT_LE(shares[t].first, shares[t].last);
+        EXPECT_EQ(shares[t].first, again[t].first);
+        EXPECT_EQ(shares[t].last, again[t].last);
+        if (shares[t].last != begin && shares[t].last != end) EXPECT_EQ(shares[t].last % kParticleChunk, 0);
+        double share = 0.0;
+        for (const long i : shares[t]) share += work(i);
+        EXPECT_LE(std::abs(share - total / team), kParticleChunk) << "team " << team << ", thread " << t;
+        at = shares[t].last;
+      }
+      EXPECT_EQ(at, end);
+    }
+  }
 }
