@@ -258,7 +258,9 @@ StepStats Simulation::step(double dt_limit) {
     Stopwatch sw(times_.effects[e]);
     pipeline_[e]->apply(ctx);
   }
-  for (std::size_t i = first; i < n; ++i) {
+  // The rows of each thread as in the passes over the pairs (NeighbourList::rowsOfThisThread).
+#pragma omp parallel
+  for (const long i : neighbours_.rowsOfThisThread(static_cast<long>(first), static_cast<long>(n))) {
     p.vx[i] += dt * ax_[i];
     p.vy[i] += dt * ay_[i];
     p.x[i] += dt * p.vx[i];
@@ -295,8 +297,8 @@ StepStats Simulation::step(double dt_limit) {
     Stopwatch sw(times_.checks);
     long crossings = 0;
     bool finite = true;
-#pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(&& : finite)
-    for (std::size_t i = first; i < n; ++i) {
+#pragma omp parallel reduction(+ : crossings) reduction(&& : finite)
+    for (const long i : neighbours_.rowsOfThisThread(static_cast<long>(first), static_cast<long>(n))) {
       finite &= std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]);
       if (walls_.crosses({x_old_[i], y_old_[i]}, {p.x[i], p.y[i]})) ++crossings;
     }

@@ -43,8 +43,8 @@ class Collision final : public Effect {
       refreshGeometryOf(p, ctx.neighbours, moved_);
     }
     const double contact = 0.5 * distance_;
-#pragma omp parallel for schedule(static) reduction(+ : collisions)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel reduction(+ : collisions)
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       const auto near = ctx.walls.nearest({p.x[i], p.y[i]});
       if (near.distance >= contact) continue;
       const double vn = p.vx[i] * near.normal.x + p.vy[i] * near.normal.y;
@@ -96,8 +96,8 @@ class Collision final : public Effect {
         ++collisions;
       }
     }
-#pragma omp parallel for schedule(static)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       p.vx[i] += dvx_[i];
       p.vy[i] += dvy_[i];
       p.x[i] += ctx.dt * dvx_[i];

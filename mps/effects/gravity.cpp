@@ -12,8 +12,8 @@ class Gravity final : public Effect {
   Stage stage() const override { return Stage::Forces; }
   void apply(StepContext& ctx) override {
     const auto n = static_cast<long>(ctx.particles.size());
-#pragma omp parallel for schedule(static)
-    for (long i = static_cast<long>(ctx.particles.firstFluid()); i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(static_cast<long>(ctx.particles.firstFluid()), n)) {
       ctx.ax[i] += g_.x;
       ctx.ay[i] += g_.y;
     }

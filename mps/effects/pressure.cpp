@@ -81,8 +81,8 @@ class Pressure final : public Effect {
     gradient_->compute(ctx, dux_, duy_);
     const std::vector<double>* density = ctx.particle_density;
     const double rho0 = settings_.reference_density;
-#pragma omp parallel for schedule(static)
-    for (long i = first; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : ctx.neighbours.rowsOfThisThread(first, n)) {
       const double rho = density ? (*density)[i] : rho0;  // per-particle density only with multi_density
       dux_[i] *= -ctx.dt / rho;
       duy_[i] *= -ctx.dt / rho;
