@@ -1,7 +1,9 @@
 // The wall time of every OpenMP parallel region of a program, by region, loaded with LD_PRELOAD: it wraps libgomp's
-// GOMP_parallel (the entry of every `#pragma omp parallel` that gcc compiles) and, at exit, writes to standard error
-// one line per region: its total seconds, its calls and its outlined function's offset in its binary (addr2line
-// names it), then the time spent outside all regions, where one thread works and the others wait.
+// GOMP_parallel, where gcc enters a `parallel` region and a `parallel for` with a static schedule (a combined
+// `parallel for` with another schedule, or `parallel sections`, enters elsewhere and counts as outside), and at exit
+// writes to standard error one line per outermost region: its total seconds, its calls and its outlined function's
+// offset in its binary (addr2line names it), then the time spent outside all regions, where one thread works and the
+// others wait. Only the process it was loaded into reports: its children do not inherit it.
 // bench/region_times.sh runs a command on 1 and 2 threads and tabulates each region's speed-up.
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -15,7 +17,7 @@ static double region_seconds[kMaxRegions];
 static long region_calls[kMaxRegions];
 static int regions;
 static double started, inside;
-static __thread int depth;  // a region inside a region counts once, in the outermost
+int omp_get_level(void);  // libgomp's, loaded by the program
 
 static double now(void) {
   struct timespec t;
@@ -36,21 +38,20 @@ static void report(void) {
 
 __attribute__((constructor)) static void start(void) {
   started = now();
+  unsetenv("LD_PRELOAD");
   atexit(report);
 }
 
 void GOMP_parallel(void (*fn)(void*), void* data, unsigned threads, unsigned flags) {
   static void (*real)(void (*)(void*), void*, unsigned, unsigned);
   if (!real) real = (void (*)(void (*)(void*), void*, unsigned, unsigned))dlsym(RTLD_NEXT, "GOMP_parallel");
-  if (depth++ > 0) {  // a region inside a region: timed by the outer one
+  if (omp_get_level() > 0) {  // a region inside a region, maybe started by another thread: timed by the outer one
     real(fn, data, threads, flags);
-    --depth;
     return;
   }
   const double t0 = now();
   real(fn, data, threads, flags);
   const double dt = now() - t0;
-  --depth;
   inside += dt;
   int k = 0;
   while (k < regions && region_fn[k] != (void*)fn) ++k;

@@ -17,8 +17,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 cc -O2 -shared -fPIC -o "$out/omp_region_times.so" "$here/omp_region_times.c" -ldl
 echo "load before: $(uptime)"
 for threads in 1 2; do
-  OMP_DYNAMIC=false OMP_NUM_THREADS=$threads LD_PRELOAD="$out/omp_region_times.so" "$@" \
-    > "$out/stdout_t$threads.txt" 2> "$out/regions_t$threads.txt"
+  if ! OMP_DYNAMIC=false OMP_NUM_THREADS=$threads LD_PRELOAD="$out/omp_region_times.so" "$@" \
+    > "$out/stdout_t$threads.txt" 2> "$out/regions_t$threads.txt"; then
+    echo "the command failed on $threads thread(s): see $out/regions_t$threads.txt" >&2
+    exit 1
+  fi
+  grep -q '^REGIONS total' "$out/regions_t$threads.txt" ||
+    { echo "no report from the run on $threads thread(s) (did it exit without atexit?)" >&2; exit 1; }
 done
 echo "load after:  $(uptime)"
 /usr/bin/python3 - "$out" "$binary" <<'PY'

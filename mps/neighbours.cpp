@@ -145,15 +145,15 @@ void setGeometry(Neighbour& nb, const Particles& p, long i) {
 }  // namespace
 
 void NeighbourList::partitionRows(const Particles& p) {
-  const auto n = static_cast<long>(rows());
-  const long chunks = (n + kParticleChunk - 1) / kParticleChunk;
-  chunk_work.assign(static_cast<std::size_t>(chunks) + 1, 0.0);
-  for (long c = 0; c < chunks; ++c) {
-    double sum = 0.0;
-    for (long i = c * kParticleChunk; i < std::min(n, (c + 1) * kParticleChunk); ++i)
-      sum += p.kind[i] == Kind::Dummy ? 0.0 : (p.kind[i] == Kind::Fluid ? 1.0 : 0.5);
-    chunk_work[c + 1] = chunk_work[c] + sum;
+  const std::size_t n = rows();
+  if (n > p.size()) {  // a list of more particles than these: no estimate, rows split evenly
+    work_before.clear();
+    return;
   }
+  // In halves of a fluid row's work, so that the sums are exact integers.
+  work_before.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    work_before[i + 1] = work_before[i] + (p.kind[i] == Kind::Dummy ? 0 : (p.kind[i] == Kind::Fluid ? 2 : 1));
 }
 
 RowRange NeighbourList::rowsOfThisThread(long begin, long end) const {
@@ -161,14 +161,24 @@ RowRange NeighbourList::rowsOfThisThread(long begin, long end) const {
   if (end <= begin) return {begin, begin};
   if (!rowsPartitioned() || end > static_cast<long>(rows()))
     return {begin + (end - begin) * t / team, begin + (end - begin) * (t + 1) / team};
-  // The work before row i, to the chunk: the chunks' sums do not say where within a chunk a row lies.
-  const double from = chunk_work[begin / kParticleChunk], to = chunk_work[(end - 1) / kParticleChunk + 1];
+  const long rows_end = static_cast<long>(rows()), chunks = (rows_end + kParticleChunk - 1) / kParticleChunk;
+  auto workAtChunk = [&](long c) { return work_before[std::min(c * kParticleChunk, rows_end)]; };
+  const double from = work_before[begin], to = work_before[end];
   auto boundary = [&](int k) {
     if (k == 0) return begin;
     if (k == team) return end;
-    const long chunk =
-        std::lower_bound(chunk_work.begin(), chunk_work.end(), from + (to - from) * k / team) - chunk_work.begin();
-    return std::clamp(chunk * kParticleChunk, begin, end);
+    // The chunk bound nearest the target: it moves up with k, so the shares stay in order.
+    const double target = from + (to - from) * k / team;
+    long lo = 0, hi = chunks;  // the first chunk bound with at least the target's work before it
+    while (lo < hi) {
+      const long mid = (lo + hi) / 2;
+      if (workAtChunk(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    if (lo > 0 && target - workAtChunk(lo - 1) < workAtChunk(lo) - target) --lo;
+    return std::clamp(lo * kParticleChunk, begin, end);
   };
   return {boundary(t), boundary(t + 1)};
 }
@@ -235,10 +245,12 @@ void buildNeighbours(const Particles& p, double cutoff, NeighbourList& out, doub
   // Pass 1: test the candidates and count each row's pairs; pass 2: write them. Both parallel, no atomics.
   const KeepRun keep = candidateTest(search);
   out.partitionRows(p);
-  // The chunks of the calling thread's rows (their bounds are chunk bounds).
+  // The chunks of the calling thread's rows: their bounds are chunk bounds or the last row's end, which closes the
+  // last chunk (a thread whose share is empty at the end takes no chunk).
   auto chunksOfThisThread = [&] {
     const auto [first, last] = out.rowsOfThisThread(0, ni);
-    return std::pair{first / kParticleChunk, (last + kParticleChunk - 1) / kParticleChunk};
+    auto chunkAt = [&](long row) { return row == ni ? chunks : row / kParticleChunk; };
+    return std::pair{chunkAt(first), chunkAt(last)};
   };
 #pragma omp parallel
   {

@@ -3,7 +3,6 @@
 // never recompute distances.
 #pragma once
 
-#include <utility>
 #include <vector>
 
 #include "mps/particles.hpp"
@@ -107,13 +106,15 @@ struct NeighbourList {
   // estimated work, split at chunks of kParticleChunk rows, the same in every pass over the same range. The search,
   // the refresh and the passes over the pairs all share the rows this way, so that each core reads the rows it
   // wrote from its own cache (with a dynamic schedule half the rows move between the cores' caches from pass to
-  // pass; docs/results.md). Rows are split evenly where no estimate was made (partitionRows).
+  // pass; docs/results.md). A range of all rows and one of the fluid rows alone are each split at equal work, so their
+  // shares differ by a chunk or two. Rows are split evenly where no estimate was made (partitionRows) or where `end`
+  // lies beyond the list's rows.
   RowRange rowsOfThisThread(long begin, long end) const;
   // The estimate of each row's work: a fluid row 1, a wall row 0.5 (the fluid on one side only), a dummy none (no
   // row); computed by the search, and by the refresh where the list came from elsewhere (a checkpoint).
   void partitionRows(const Particles& particles);
-  bool rowsPartitioned() const { return chunk_work.size() == (rows() + kParticleChunk - 1) / kParticleChunk + 1; }
-  std::vector<double> chunk_work;  // the estimated work before each chunk's first row, chunks + 1 sums
+  bool rowsPartitioned() const { return !work_before.empty() && work_before.size() == rows() + 1; }
+  std::vector<long> work_before;  // the estimated work of the rows before row i, in half rows (rows + 1 sums)
 };
 
 // How the search tests its candidates: Best takes AVX-512 where the processor has it, else the scalar loop; both

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -170,34 +171,93 @@ TEST(Neighbours, TheThreadsSharesOfTheRowsTileTheRangeWithEqualWork) {
   for (int k = 0; k < walls + fluid; ++k)
     p.add(k < walls / 2 ? Kind::Dummy : (k < walls ? Kind::Wall : Kind::Fluid), 0.01 * (k % 50), 0.01 * (k / 50),
           1000.0, 0);
-  NeighbourList nl;
+  NeighbourList nl, unpartitioned;
   buildNeighbours(p, 0.025, nl);
   ASSERT_TRUE(nl.rowsPartitioned());
+  unpartitioned.near_start.assign(p.size() + 1, 0);
   auto work = [&](long i) { return p.kind[i] == Kind::Dummy ? 0.0 : (p.kind[i] == Kind::Fluid ? 1.0 : 0.5); };
-  for (const int team : {1, 2, 3, 4}) {
-    for (const auto& [begin, end] : {std::pair{0L, static_cast<long>(p.size())},
-                                     std::pair{long{walls}, long{walls + fluid}}, std::pair{10L, 20L}}) {
-      std::vector<RowRange> shares(team), again(team);
+  const long n = static_cast<long>(p.size());
+  const int dynamic_before = omp_get_dynamic();
+  omp_set_dynamic(0);
+  for (const int team : {1, 2, 3, 4, 16}) {
+    for (const auto& [begin, end] : {std::pair{0L, n}, std::pair{long{walls}, n}, std::pair{2900L, 2990L},
+                                     std::pair{10L, 20L}, std::pair{5L, 5L}}) {
+      for (const NeighbourList* list : {&nl, &unpartitioned}) {
+        std::vector<RowRange> shares(team), again(team);
+        int threads = 0;
 #pragma omp parallel num_threads(team)
-      {
-        shares[omp_get_thread_num()] = nl.rowsOfThisThread(begin, end);
-        again[omp_get_thread_num()] = nl.rowsOfThisThread(begin, end);
+        {
+#pragma omp single
+          threads = omp_get_num_threads();
+          shares[omp_get_thread_num()] = list->rowsOfThisThread(begin, end);
+          again[omp_get_thread_num()] = list->rowsOfThisThread(begin, end);
+        }
+        ASSERT_EQ(threads, team);
+        long at = begin;
+        double total = 0.0;
+        for (long i = begin; i < end; ++i) total += work(i);
+        for (int t = 0; t < team; ++t) {
+          SCOPED_TRACE(testing::Message() << "team " << team << ", thread " << t << ", rows [" << begin << ", " << end
+                                          << ")" << (list == &nl ? "" : ", unpartitioned"));
+          EXPECT_EQ(shares[t].first, at);
+          EXPECT_LE(shares[t].first, shares[t].last);
+          EXPECT_EQ(shares[t].first, again[t].first);
+          EXPECT_EQ(shares[t].last, again[t].last);
+          if (list == &nl) {
+            if (shares[t].last != begin && shares[t].last != end) {
+              EXPECT_EQ(shares[t].last % kParticleChunk, 0);
+            }
+            double share = 0.0;
+            for (const long i : shares[t]) share += work(i);
+            EXPECT_LE(std::abs(share - total / team), kParticleChunk);
+          }
+          at = shares[t].last;
+        }
+        EXPECT_EQ(at, end);
       }
-      long at = begin;
-      double total = 0.0;
-      for (long i = begin; i < end; ++i) total += work(i);
-      for (int t = 0; t < team; ++t) {
-        EXPECT_EQ(shares[t].first, at) << "team " << team << ", thread " << t;
-        EXPECT_LE(shares[t].first, shares[t].last);
-        EXPECT_EQ(shares[t].first, again[t].first);
-        EXPECT_EQ(shares[t].last, again[t].last);
-        if (shares[t].last != begin && shares[t].last != end) EXPECT_EQ(shares[t].last % kParticleChunk, 0);
-        double share = 0.0;
-        for (const long i : shares[t]) share += work(i);
-        EXPECT_LE(std::abs(share - total / team), kParticleChunk) << "team " << team << ", thread " << t;
-        at = shares[t].last;
-      }
-      EXPECT_EQ(at, end);
     }
   }
+  // Beyond the list's rows (particles added since the build) the rows are split evenly.
+  std::vector<RowRange> shares(2);
+#pragma omp parallel num_threads(2)
+  shares[omp_get_thread_num()] = nl.rowsOfThisThread(0, n + 10);
+  if (shares[1].last == n + 10) {  // a team of two was given
+    EXPECT_EQ(shares[0].last, (n + 10) / 2);
+    EXPECT_EQ(shares[1].first, (n + 10) / 2);
+  }
+  omp_set_dynamic(dynamic_before);
+}
+
+// The search gives the same list whatever the team, also where a share of the rows is empty or the last chunk is
+// partial (fewer rows than a chunk, more threads than chunks).
+TEST(Neighbours, TheListIsTheSameForEveryTeam) {
+  const int threads_before = omp_get_max_threads();
+  const int dynamic_before = omp_get_dynamic();
+  omp_set_dynamic(0);
+  for (const int count : {2, 100, 300, 1000}) {
+    std::mt19937 rng(static_cast<unsigned>(count));
+    std::uniform_real_distribution<double> ux(0.0, 0.3), uy(0.0, 0.2);
+    Particles p;
+    for (int k = 0; k < count; ++k) p.add(k < count / 5 ? Kind::Wall : Kind::Fluid, ux(rng), uy(rng), 1000.0, 0);
+    NeighbourList alone;
+    omp_set_num_threads(1);
+    buildNeighbours(p, 0.03, alone, 0.015, 0.0);
+    for (const int team : {2, 3, 8, 16}) {
+      SCOPED_TRACE(testing::Message() << count << " particles, team " << team);
+      omp_set_num_threads(team);
+      NeighbourList shared;
+      buildNeighbours(p, 0.03, shared, 0.015, 0.0);
+      ASSERT_EQ(shared.near_start, alone.near_start);
+      ASSERT_EQ(shared.far_start, alone.far_start);
+      for (auto [a, b] : {std::pair{&alone.near, &shared.near}, std::pair{&alone.far, &shared.far}}) {
+        ASSERT_EQ(a->size(), b->size());
+        for (std::size_t k = 0; k < a->size(); ++k) {
+          EXPECT_EQ((*a)[k].j, (*b)[k].j);
+          EXPECT_EQ((*a)[k].r, (*b)[k].r);
+        }
+      }
+    }
+  }
+  omp_set_num_threads(threads_before);
+  omp_set_dynamic(dynamic_before);
 }
