@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 #include <stdexcept>
 #include <utility>
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -169,16 +170,11 @@ RowRange NeighbourList::rowsOfThisThread(long begin, long end) const {
     if (k == team) return end;
     // The chunk bound nearest the target: it moves up with k, so the shares stay in order.
     const double target = from + (to - from) * k / team;
-    long lo = 0, hi = chunks;  // the first chunk bound with at least the target's work before it
-    while (lo < hi) {
-      const long mid = (lo + hi) / 2;
-      if (workAtChunk(mid) < target)
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    if (lo > 0 && target - workAtChunk(lo - 1) < workAtChunk(lo) - target) --lo;
-    return std::clamp(lo * kParticleChunk, begin, end);
+    // The first chunk bound with at least the target's work before it, or the one before if that is nearer.
+    long c = *std::ranges::partition_point(std::views::iota(0L, chunks + 1),
+                                           [&](long bound) { return workAtChunk(bound) < target; });
+    if (c > 0 && target - workAtChunk(c - 1) < workAtChunk(c) - target) --c;
+    return std::clamp(c * kParticleChunk, begin, end);
   };
   return {boundary(t), boundary(t + 1)};
 }
@@ -190,9 +186,9 @@ void refreshRows(const Particles& p, NeighbourList& list) {
   const auto n = static_cast<long>(list.rows());
 #pragma omp parallel
   {
-    const auto [first, last] = list.rowsOfThisThread(0, n);
+    const RowRange rows = list.rowsOfThisThread(0, n);
     for (auto [start, pairs] : {std::pair{&list.near_start, &list.near}, std::pair{&list.far_start, &list.far}})
-      for (long i = first; i < last; ++i)
+      for (const long i : rows)
         for (int k = (*start)[i]; k < (*start)[i + 1]; ++k) setGeometry((*pairs)[k], p, i);
   }
 }

@@ -113,7 +113,7 @@ struct NeighbourList {
   // The estimate of each row's work: a fluid row 1, a wall row 0.5 (the fluid on one side only), a dummy none (no
   // row); computed by the search, and by the refresh where the list came from elsewhere (a checkpoint).
   void partitionRows(const Particles& particles);
-  bool rowsPartitioned() const { return !work_before.empty() && work_before.size() == rows() + 1; }
+  bool rowsPartitioned() const { return work_before.size() == rows() + 1; }
   std::vector<long> work_before;  // the estimated work of the rows before row i, in half rows (rows + 1 sums)
 };
 
