@@ -8,6 +8,7 @@
 // MPSV_BENCH_SET="key=value;key=value" overrides scene keys of the column (e.g. mps.preconditioner.scheme=amg).
 // BM_PpeSolve's second argument picks the preconditioner: 0 the incomplete Cholesky, 1 the AMG, whose options
 // MPSV_AMG_OPTIONS="strength=0.05;sweeps=1;weight=1.333;coarsest=100;cycle=1" overrides (to compare variants).
+// BM_PpeProduct: the PPE matrix times a vector and nothing else: what the machine gives the solve's main kernel.
 // BM_TeamWait: a wait of the whole team, on OpenMP's barrier (argument 0) and on the solve's own (1, mps/team.hpp),
 // in a team of OMP_NUM_THREADS; the counter us_per_wait is the time of one wait.
 #include <benchmark/benchmark.h>
@@ -259,6 +260,31 @@ void BM_PpeSolve(benchmark::State& state) {
   }
 }
 
+// What the machine gives the solve's main kernel: q = A p with the assembled PPE matrix of the column, rows split
+// statically over the team, nothing else. Its speed-up from a second thread, beside BM_Step's at the same size and
+// moment (bench/step_scaling.sh), tells a shortfall of the code from one of the machine (its memory shared with other
+// tenants). Counter: GB/s of the matrix streamed.
+void BM_PpeProduct(benchmark::State& state) {
+  auto& sim = damBreak(static_cast<int>(state.range(0)));
+  PpeFixture f(sim);
+  mps::PressurePoisson ppe;
+  f.solve(sim, ppe);
+  const mps::CsrView a = ppe.system();
+  const Eigen::VectorXd p = Eigen::VectorXd::Ones(a.cols);
+  Eigen::VectorXd q(a.rows);
+  for (auto _ : state) {
+#pragma omp parallel for schedule(static)
+    for (long r = 0; r < a.rows; ++r) q[r] = a.rowTimes(r, p.data());
+    benchmark::DoNotOptimize(q.data());
+  }
+  countParticles(state, sim);
+  state.counters["unknowns"] = static_cast<double>(a.rows);
+  state.counters["nonzeros"] = static_cast<double>(a.nonZeros());
+  // Values and column indices once per product, 12 bytes a non-zero.
+  state.counters["matrix_GB_per_s"] = benchmark::Counter(12e-9 * static_cast<double>(a.nonZeros()),
+                                                         benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // One whole step; counters: per-stage seconds per step (the same StageTimes that run.json reports).
 void BM_Step(benchmark::State& state) {
   auto& sim = damBreak(static_cast<int>(state.range(0)));
@@ -323,4 +349,5 @@ BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Laplacian)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PpeAssembly)->Apply(resolutions)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(BM_PpeSolve)->ArgsProduct({{13, 59, 212}, {0, 1}})->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK(BM_PpeProduct)->Apply(stepResolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Apply(stepResolutions)->Unit(benchmark::kMillisecond)->Iterations(20);

@@ -4,7 +4,8 @@
 # thread and one on 2 threads, alternating, so that a change of machine load hits both thread counts alike.
 # Prints per size the median step time over REPEATS rounds and the stage shares, the exponent p of t_step ~ N^p
 # (least squares of log t against log N) for each thread count, and the speed-up t(1)/t(2) per size. Raw JSON goes
-# to OUTDIR.
+# to OUTDIR. Beside each step the PPE product alone (BM_PpeProduct) runs on the same thread counts: its speed-up
+# is what the machine gives the solve's main kernel at that size and moment, the reference for the step's.
 # Usage: [REPEATS=3] [SIZES="13 59 212"] [MPSV_BENCH_SET="mps.preconditioner.scheme=ic0"] bench/step_scaling.sh [OUTDIR] [BUILDDIR]   (the build needs the
 # mpsv_bench target; MPSV_BENCH_SET overrides scene keys, e.g. the preconditioner, default AMG)
 set -euo pipefail
@@ -27,6 +28,11 @@ for ((round = 1; round <= repeats; round++)); do
       OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_Step/$n/" \
         --benchmark_format=json --benchmark_out="$out/step_n${n}_t${threads}_r${round}.json" \
         --benchmark_out_format=json > /dev/null
+      # The PPE product alone, right after the step and in a process of its own (the step's peak memory stays its
+      # own): what a second thread gains on the machine at this size and moment, for a kernel without sharing costs.
+      OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_PpeProduct/$n\$" \
+        --benchmark_format=json --benchmark_out="$out/product_n${n}_t${threads}_r${round}.json" \
+        --benchmark_out_format=json > /dev/null
     done
   done
 done
@@ -39,10 +45,11 @@ import glob, json, os, re, sys
 import numpy as np
 
 out = sys.argv[1]
-rounds = {}
-for f in glob.glob(os.path.join(out, "step_n*_t*_r*.json")):
-    n, t = map(int, re.search(r"step_n(\d+)_t(\d+)_r\d+\.json", f).groups())
-    rounds.setdefault((n, t), []).append(json.load(open(f))["benchmarks"][0])
+rounds, product_rounds = {}, {}
+for f in glob.glob(os.path.join(out, "*_n*_t*_r*.json")):
+    kind, n, t = re.search(r"(step|product)_n(\d+)_t(\d+)_r\d+\.json", f).groups()
+    (rounds if kind == "step" else product_rounds).setdefault((int(n), int(t)), []).append(
+        json.load(open(f))["benchmarks"][0])
 # The median round of each size and thread count (by step wall time) stands for it.
 runs = {k: sorted(v, key=lambda b: b["real_time"])[len(v) // 2] for k, v in rounds.items()}
 spread = {k: (min(b["real_time"] for b in v), max(b["real_time"] for b in v)) for k, v in rounds.items()}
@@ -84,6 +91,17 @@ if parts:
         one = runs[(n, 1)]
         total = sum(one[k] for k in stage_keys)
         print("    L/%-4d %s" % (n, ", ".join("%s %.0f%%" % (k[2:], 100 * one[k] / total) for k in parts)))
+# The product's speed-up: what the machine gives the solve's main kernel, measured beside each step.
+print("second thread's gain: the step against the PPE product alone (BM_PpeProduct, medians of the rounds)")
+for n in sizes:
+    if (n, 1) not in product_rounds or (n, 2) not in product_rounds:
+        continue
+    product = {t: sorted(b["real_time"] for b in product_rounds[(n, t)])[len(product_rounds[(n, t)]) // 2]
+               for t in (1, 2)}
+    step_gain = runs[(n, 1)]["real_time"] / runs[(n, 2)]["real_time"]
+    product_gain = product[1] / product[2]
+    print("    L/%-4d step %.2fx, product %.2fx (%.3f / %.3f ms), the step's gain %.0f%% of the product's"
+          % (n, step_gain, product_gain, product[1], product[2], 100 * step_gain / product_gain))
 largest = sizes[-1]
 print("2-thread speed-up at the largest size (%d particles): %.2fx"
       % (runs[(largest, 1)]["particles"], runs[(largest, 1)]["real_time"] / runs[(largest, 2)]["real_time"]))
