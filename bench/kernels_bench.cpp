@@ -281,8 +281,8 @@ void BM_PpeProduct(benchmark::State& state) {
   state.counters["unknowns"] = static_cast<double>(a.rows);
   state.counters["nonzeros"] = static_cast<double>(a.nonZeros());
   // Values and column indices once per product, 12 bytes a non-zero.
-  state.counters["matrix_GB_per_s"] = benchmark::Counter(12e-9 * static_cast<double>(a.nonZeros()),
-                                                         benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["matrix_GB_per_s"] =
+      benchmark::Counter(12e-9 * static_cast<double>(a.nonZeros()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // One whole step; counters: per-stage seconds per step (the same StageTimes that run.json reports).
