@@ -102,6 +102,20 @@ for n in sizes:
     product_gain = product[1] / product[2]
     print("    L/%-4d step %.2fx, product %.2fx (%.3f / %.3f ms), the step's gain %.0f%% of the product's"
           % (n, step_gain, product_gain, product[1], product[2], 100 * step_gain / product_gain))
+    # Round by round: the machine's state can change between rounds, and a round's step and product see the same.
+    def gains(by_round):
+        one, two = by_round[(n, 1)], by_round[(n, 2)]
+        return [a / b for a, b in zip(one, two)]
+    def in_round_order(kind):
+        found = {}
+        for t in (1, 2):
+            files = sorted(glob.glob(os.path.join(out, "%s_n%d_t%d_r*.json" % (kind, n, t))),
+                           key=lambda f: int(re.search(r"_r(\d+)\.json", f).group(1)))
+            found[(n, t)] = [json.load(open(f))["benchmarks"][0]["real_time"] for f in files]
+        return found
+    print("           by round: step %s; product %s" % (
+        ", ".join("%.2fx" % g for g in gains(in_round_order("step"))),
+        ", ".join("%.2fx" % g for g in gains(in_round_order("product")))))
 largest = sizes[-1]
 print("2-thread speed-up at the largest size (%d particles): %.2fx"
       % (runs[(largest, 1)]["particles"], runs[(largest, 1)]["real_time"] / runs[(largest, 2)]["real_time"]))
