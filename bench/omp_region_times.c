@@ -1,9 +1,9 @@
 // The wall time of every OpenMP parallel region of a program, by region, loaded with LD_PRELOAD: it wraps libgomp's
 // GOMP_parallel, where gcc enters a `parallel` region and a `parallel for` with a static schedule (a combined
 // `parallel for` with another schedule, or `parallel sections`, enters elsewhere and counts as outside), and at exit
-// writes to standard error one line per outermost region: its total seconds, its calls and its outlined function's
-// offset in its binary (addr2line names it), then the time spent outside all regions, where one thread works and the
-// others wait. Only the process it was loaded into reports: its children do not inherit it.
+// writes to standard error one line per outermost region: its total seconds, its calls, its median call (robust to
+// the first calls, which start the team and grow the program's buffers) and its outlined function's offset in its
+// binary (addr2line names it), then the time spent outside all regions, where one thread works and the others wait. Only the process it was loaded into reports: its children do not inherit it.
 // bench/region_times.sh runs a command on 1 and 2 threads and tabulates each region's speed-up.
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -15,6 +15,8 @@ enum { kMaxRegions = 1024 };
 static void* region_fn[kMaxRegions];
 static double region_seconds[kMaxRegions];
 static long region_calls[kMaxRegions];
+static double* region_durations[kMaxRegions];  // every call's seconds, grown by doubling
+static long region_capacity[kMaxRegions];
 static int regions;
 static double started, inside;
 int omp_get_level(void);  // libgomp's, loaded by the program
@@ -25,13 +27,35 @@ static double now(void) {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+static int ascending(const void* a, const void* b) {
+  const double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+static double median(int k) {
+  if (region_calls[k] == 0 || !region_durations[k]) return 0.0;
+  qsort(region_durations[k], (size_t)region_calls[k], sizeof(double), ascending);
+  return region_durations[k][region_calls[k] / 2];
+}
+
+static void record(int k, double seconds) {
+  if (region_calls[k] == region_capacity[k]) {
+    const long grown = region_capacity[k] ? 2 * region_capacity[k] : 64;
+    double* more = realloc(region_durations[k], (size_t)grown * sizeof(double));
+    if (!more) return;  // out of memory: the call counts in the total, not in the median
+    region_durations[k] = more;
+    region_capacity[k] = grown;
+  }
+  region_durations[k][region_calls[k]] = seconds;
+}
+
 static void report(void) {
   const double total = now() - started;
   fprintf(stderr, "REGIONS total %.6f inside %.6f outside %.6f\n", total, inside, total - inside);
   for (int k = 0; k < regions; ++k) {
     Dl_info info;
     const long offset = dladdr(region_fn[k], &info) ? (long)((char*)region_fn[k] - (char*)info.dli_fbase) : 0;
-    fprintf(stderr, "REGION %.6f %ld 0x%lx %s\n", region_seconds[k], region_calls[k], offset,
+    fprintf(stderr, "REGION %.6f %ld %.9f 0x%lx %s\n", region_seconds[k], region_calls[k], median(k), offset,
             dladdr(region_fn[k], &info) && info.dli_fname ? info.dli_fname : "?");
   }
 }
@@ -58,6 +82,7 @@ void GOMP_parallel(void (*fn)(void*), void* data, unsigned threads, unsigned fla
   if (k == regions && regions < kMaxRegions) region_fn[regions++] = (void*)fn;
   if (k < kMaxRegions) {
     region_seconds[k] += dt;
+    record(k, dt);
     ++region_calls[k];
   }
 }
