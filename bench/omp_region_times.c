@@ -3,7 +3,8 @@
 // `parallel for` with another schedule, or `parallel sections`, enters elsewhere and counts as outside), and at exit
 // writes to standard error one line per outermost region: its total seconds, its calls, its median call (robust to
 // the first calls, which start the team and grow the program's buffers) and its outlined function's offset in its
-// binary (addr2line names it), then the time spent outside all regions, where one thread works and the others wait. Only the process it was loaded into reports: its children do not inherit it.
+// binary (addr2line names it), then the time spent outside all regions, where one thread works and the others wait.
+// Only the process it was loaded into reports: its children do not inherit it.
 // bench/region_times.sh runs a command on 1 and 2 threads and tabulates each region's speed-up.
 #define _GNU_SOURCE
 #include <dlfcn.h>

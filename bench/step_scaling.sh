@@ -46,10 +46,13 @@ import numpy as np
 
 out = sys.argv[1]
 rounds, product_rounds = {}, {}
+times = {}  # (kind, n, threads, round) -> ms, for the gains round by round
 for f in glob.glob(os.path.join(out, "*_n*_t*_r*.json")):
-    kind, n, t = re.search(r"(step|product)_n(\d+)_t(\d+)_r\d+\.json", f).groups()
-    (rounds if kind == "step" else product_rounds).setdefault((int(n), int(t)), []).append(
-        json.load(open(f))["benchmarks"][0])
+    kind, n, t, r = re.search(r"(step|product)_n(\d+)_t(\d+)_r(\d+)\.json", f).groups()
+    n, t, r = int(n), int(t), int(r)
+    b = json.load(open(f))["benchmarks"][0]
+    (rounds if kind == "step" else product_rounds).setdefault((n, t), []).append(b)
+    times[(kind, n, t, r)] = b["real_time"]
 # The median round of each size and thread count (by step wall time) stands for it.
 runs = {k: sorted(v, key=lambda b: b["real_time"])[len(v) // 2] for k, v in rounds.items()}
 spread = {k: (min(b["real_time"] for b in v), max(b["real_time"] for b in v)) for k, v in rounds.items()}
@@ -103,19 +106,10 @@ for n in sizes:
     print("    L/%-4d step %.2fx, product %.2fx (%.3f / %.3f ms), the step's gain %.0f%% of the product's"
           % (n, step_gain, product_gain, product[1], product[2], 100 * step_gain / product_gain))
     # Round by round: the machine's state can change between rounds, and a round's step and product see the same.
-    def gains(by_round):
-        one, two = by_round[(n, 1)], by_round[(n, 2)]
-        return [a / b for a, b in zip(one, two)]
-    def in_round_order(kind):
-        found = {}
-        for t in (1, 2):
-            files = sorted(glob.glob(os.path.join(out, "%s_n%d_t%d_r*.json" % (kind, n, t))),
-                           key=lambda f: int(re.search(r"_r(\d+)\.json", f).group(1)))
-            found[(n, t)] = [json.load(open(f))["benchmarks"][0]["real_time"] for f in files]
-        return found
-    print("           by round: step %s; product %s" % (
-        ", ".join("%.2fx" % g for g in gains(in_round_order("step"))),
-        ", ".join("%.2fx" % g for g in gains(in_round_order("product")))))
+    def gains(kind):
+        done = sorted(r for (k, m, t, r) in times if k == kind and m == n and t == 1 and (k, m, 2, r) in times)
+        return ", ".join("%.2fx" % (times[(kind, n, 1, r)] / times[(kind, n, 2, r)]) for r in done)
+    print("           by round: step %s; product %s" % (gains("step"), gains("product")))
 largest = sizes[-1]
 print("2-thread speed-up at the largest size (%d particles): %.2fx"
       % (runs[(largest, 1)]["particles"], runs[(largest, 1)]["real_time"] / runs[(largest, 2)]["real_time"]))
