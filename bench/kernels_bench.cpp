@@ -280,7 +280,8 @@ void BM_PpeProduct(benchmark::State& state) {
   countParticles(state, sim);
   state.counters["unknowns"] = static_cast<double>(a.rows);
   state.counters["nonzeros"] = static_cast<double>(a.nonZeros());
-  // Values and column indices once per product, 12 bytes a non-zero.
+  // Values and column indices once per product, 12 bytes a non-zero (the row offsets and the two vectors add about
+  // 6 % at 29 entries a row).
   state.counters["matrix_GB_per_s"] =
       benchmark::Counter(12e-9 * static_cast<double>(a.nonZeros()), benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -349,5 +350,5 @@ BENCHMARK(BM_Gradient)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Laplacian)->Apply(resolutions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PpeAssembly)->Apply(resolutions)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(BM_PpeSolve)->ArgsProduct({{13, 59, 212}, {0, 1}})->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK(BM_PpeProduct)->Apply(stepResolutions)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PpeProduct)->Apply(stepResolutions)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Step)->Apply(stepResolutions)->Unit(benchmark::kMillisecond)->Iterations(20);

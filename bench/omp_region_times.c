@@ -16,8 +16,8 @@ enum { kMaxRegions = 1024 };
 static void* region_fn[kMaxRegions];
 static double region_seconds[kMaxRegions];
 static long region_calls[kMaxRegions];
-static double* region_durations[kMaxRegions];  // every call's seconds, grown by doubling
-static long region_capacity[kMaxRegions];
+static double* region_durations[kMaxRegions];  // every call's seconds while memory lasts, grown by doubling
+static long region_stored[kMaxRegions], region_capacity[kMaxRegions];
 static int regions;
 static double started, inside;
 int omp_get_level(void);  // libgomp's, loaded by the program
@@ -34,20 +34,20 @@ static int ascending(const void* a, const void* b) {
 }
 
 static double median(int k) {
-  if (region_calls[k] == 0 || !region_durations[k]) return 0.0;
-  qsort(region_durations[k], (size_t)region_calls[k], sizeof(double), ascending);
-  return region_durations[k][region_calls[k] / 2];
+  if (region_stored[k] == 0) return 0.0;
+  qsort(region_durations[k], (size_t)region_stored[k], sizeof(double), ascending);
+  return region_durations[k][region_stored[k] / 2];
 }
 
 static void record(int k, double seconds) {
-  if (region_calls[k] == region_capacity[k]) {
+  if (region_stored[k] == region_capacity[k]) {
     const long grown = region_capacity[k] ? 2 * region_capacity[k] : 64;
     double* more = realloc(region_durations[k], (size_t)grown * sizeof(double));
-    if (!more) return;  // out of memory: the call counts in the total, not in the median
+    if (!more) return;  // out of memory: this call counts in the total, not in the median
     region_durations[k] = more;
     region_capacity[k] = grown;
   }
-  region_durations[k][region_calls[k]] = seconds;
+  region_durations[k][region_stored[k]++] = seconds;
 }
 
 static void report(void) {

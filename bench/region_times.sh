@@ -62,6 +62,7 @@ for offset, name in zip(offsets, names):
     print("%10.3f %10.3f %6.2fx %8d %13.1f %13.1f %6.2fx  %s"
           % (s1, s2, s1 / s2 if s2 > 0 else float("nan"), calls, 1e6 * m1, 1e6 * m2,
              m1 / m2 if m2 > 0 else float("nan"), short(name)))
-print("%10.3f %10.3f %6.2fx %8s  outside every region" % (o1, o2, o1 / o2 if o2 > 0 else float("nan"), ""))
-print("%10.3f %10.3f %6.2fx %8s  the whole command" % (t1, t2, t1 / t2, ""))
+print("%10.3f %10.3f %6.2fx %8s %13s %13s %7s  outside every region"
+      % (o1, o2, o1 / o2 if o2 > 0 else float("nan"), "", "", "", ""))
+print("%10.3f %10.3f %6.2fx %8s %13s %13s %7s  the whole command" % (t1, t2, t1 / t2, "", "", "", ""))
 PY

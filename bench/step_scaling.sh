@@ -30,7 +30,7 @@ for ((round = 1; round <= repeats; round++)); do
         --benchmark_out_format=json > /dev/null
       # The PPE product alone, right after the step and in a process of its own (the step's peak memory stays its
       # own): what a second thread gains on the machine at this size and moment, for a kernel without sharing costs.
-      OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_PpeProduct/$n\$" \
+      OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_PpeProduct/$n/" \
         --benchmark_format=json --benchmark_out="$out/product_n${n}_t${threads}_r${round}.json" \
         --benchmark_out_format=json > /dev/null
     done
@@ -40,16 +40,20 @@ echo "load after:  $(uptime)"
 # A fixed team of 2 threads needs 2 free cores at every barrier: on a loaded machine its time says more about
 # the load than about the code.
 awk -v cores="$(nproc)" '{ if ($1 > cores - 1.5) printf "WARNING: load average %s on %d cores: the 2-thread times measure the machine load, not a speed-up\n", $1, cores }' /proc/loadavg
-/usr/bin/python3 - "$out" <<'PY'
+/usr/bin/python3 - "$out" "$repeats" "$sizes" <<'PY'
 import glob, json, os, re, sys
 import numpy as np
 
-out = sys.argv[1]
+out, repeats, this_run_sizes = sys.argv[1], int(sys.argv[2]), {int(n) for n in sys.argv[3].split()}
 rounds, product_rounds = {}, {}
 times = {}  # (kind, n, threads, round) -> ms, for the gains round by round
 for f in glob.glob(os.path.join(out, "*_n*_t*_r*.json")):
-    kind, n, t, r = re.search(r"(step|product)_n(\d+)_t(\d+)_r(\d+)\.json", f).groups()
-    n, t, r = int(n), int(t), int(r)
+    match = re.fullmatch(r"(step|product)_n(\d+)_t(\d+)_r(\d+)\.json", os.path.basename(f))
+    if not match:
+        continue
+    kind, (n, t, r) = match.group(1), map(int, match.groups()[1:])
+    if n not in this_run_sizes or r > repeats:  # a file of an earlier run in the same folder
+        continue
     b = json.load(open(f))["benchmarks"][0]
     (rounds if kind == "step" else product_rounds).setdefault((n, t), []).append(b)
     times[(kind, n, t, r)] = b["real_time"]
@@ -94,22 +98,22 @@ if parts:
         one = runs[(n, 1)]
         total = sum(one[k] for k in stage_keys)
         print("    L/%-4d %s" % (n, ", ".join("%s %.0f%%" % (k[2:], 100 * one[k] / total) for k in parts)))
-# The product's speed-up: what the machine gives the solve's main kernel, measured beside each step.
-print("second thread's gain: the step against the PPE product alone (BM_PpeProduct, medians of the rounds)")
+# Round by round, the step's gain beside the product's: the product runs in the process right after the step's, seconds
+# apart, where the machine's state is most nearly the same. The summary is the median round.
+print("second thread's gain t(1 thread) / t(2 threads), the step beside the PPE product alone (BM_PpeProduct)")
 for n in sizes:
-    if (n, 1) not in product_rounds or (n, 2) not in product_rounds:
+    done = sorted(r for (k, m, t, r) in times if k == "step" and m == n and t == 1
+                  and all((kind, n, threads, r) in times for kind in ("step", "product") for threads in (1, 2)))
+    if not done:
         continue
-    product = {t: sorted(b["real_time"] for b in product_rounds[(n, t)])[len(product_rounds[(n, t)]) // 2]
-               for t in (1, 2)}
-    step_gain = runs[(n, 1)]["real_time"] / runs[(n, 2)]["real_time"]
-    product_gain = product[1] / product[2]
-    print("    L/%-4d step %.2fx, product %.2fx (%.3f / %.3f ms), the step's gain %.0f%% of the product's"
-          % (n, step_gain, product_gain, product[1], product[2], 100 * step_gain / product_gain))
-    # Round by round: the machine's state can change between rounds, and a round's step and product see the same.
-    def gains(kind):
-        done = sorted(r for (k, m, t, r) in times if k == kind and m == n and t == 1 and (k, m, 2, r) in times)
-        return ", ".join("%.2fx" % (times[(kind, n, 1, r)] / times[(kind, n, 2, r)]) for r in done)
-    print("           by round: step %s; product %s" % (gains("step"), gains("product")))
+    gain = {kind: [times[(kind, n, 1, r)] / times[(kind, n, 2, r)] for r in done] for kind in ("step", "product")}
+    share = [s / p for s, p in zip(gain["step"], gain["product"])]
+    middle = sorted(range(len(done)), key=lambda k: share[k])[len(done) // 2]
+    print("    L/%-4d by round: step %s; product %s; the step's gain %s of the product's"
+          % (n, ", ".join("%.2fx" % g for g in gain["step"]), ", ".join("%.2fx" % g for g in gain["product"]),
+             ", ".join("%.0f%%" % (100 * x) for x in share)))
+    print("           product 1 / 2 threads in the median round: %.1f / %.1f us"
+          % (1e3 * times[("product", n, 1, done[middle])], 1e3 * times[("product", n, 2, done[middle])]))
 largest = sizes[-1]
 print("2-thread speed-up at the largest size (%d particles): %.2fx"
       % (runs[(largest, 1)]["particles"], runs[(largest, 1)]["real_time"] / runs[(largest, 2)]["real_time"]))
