@@ -262,8 +262,8 @@ void BM_PpeSolve(benchmark::State& state) {
 
 // What the machine gives the solve's main kernel: q = A p with the assembled PPE matrix of the column, rows split
 // statically over the team, nothing else. Its speed-up from a second thread, beside BM_Step's at the same size and
-// moment (bench/step_scaling.sh), tells a shortfall of the code from one of the machine (its memory shared with other
-// tenants). Counter: GB/s of the matrix streamed.
+// moment (bench/step_scaling.sh), tells a shortfall of the code from one of the machine. Counter: GB/s of the matrix
+// streamed.
 void BM_PpeProduct(benchmark::State& state) {
   auto& sim = damBreak(static_cast<int>(state.range(0)));
   PpeFixture f(sim);

@@ -29,7 +29,7 @@ for ((round = 1; round <= repeats; round++)); do
         --benchmark_format=json --benchmark_out="$out/step_n${n}_t${threads}_r${round}.json" \
         --benchmark_out_format=json > /dev/null
       # The PPE product alone, right after the step and in a process of its own (the step's peak memory stays its
-      # own): what a second thread gains on the machine at this size and moment, for a kernel without sharing costs.
+      # own): what a second thread gains on the machine at this size and moment, for a kernel without waits inside it.
       OMP_DYNAMIC=false OMP_NUM_THREADS=$threads "$bin" --benchmark_filter="^BM_PpeProduct/$n/" \
         --benchmark_format=json --benchmark_out="$out/product_n${n}_t${threads}_r${round}.json" \
         --benchmark_out_format=json > /dev/null
@@ -45,7 +45,7 @@ import glob, json, os, re, sys
 import numpy as np
 
 out, repeats, this_run_sizes = sys.argv[1], int(sys.argv[2]), {int(n) for n in sys.argv[3].split()}
-rounds, product_rounds = {}, {}
+rounds = {}
 times = {}  # (kind, n, threads, round) -> ms, for the gains round by round
 for f in glob.glob(os.path.join(out, "*_n*_t*_r*.json")):
     match = re.fullmatch(r"(step|product)_n(\d+)_t(\d+)_r(\d+)\.json", os.path.basename(f))
@@ -55,7 +55,8 @@ for f in glob.glob(os.path.join(out, "*_n*_t*_r*.json")):
     if n not in this_run_sizes or r > repeats:  # a file of an earlier run in the same folder
         continue
     b = json.load(open(f))["benchmarks"][0]
-    (rounds if kind == "step" else product_rounds).setdefault((n, t), []).append(b)
+    if kind == "step":
+        rounds.setdefault((n, t), []).append(b)
     times[(kind, n, t, r)] = b["real_time"]
 # The median round of each size and thread count (by step wall time) stands for it.
 runs = {k: sorted(v, key=lambda b: b["real_time"])[len(v) // 2] for k, v in rounds.items()}
